@@ -51,6 +51,6 @@ if(TARGET sl_net)
 endif()
 sl_warnings(sl_studio_core)
 
-add_executable(spatiallidar-studio main.cpp run_window.cpp run_headless.cpp)
+add_executable(spatiallidar-studio main.cpp run_window.cpp run_headless.cpp ui_composer.cpp)
 target_link_libraries(spatiallidar-studio PRIVATE sl_studio_core sl_imgui_gl sl_viz_headless PkgConfig::SL_GLFW)
 sl_warnings(spatiallidar-studio)

@@ -21,6 +21,8 @@
 #include "model/analysis/error_histogram.h"
 #include "model/analysis/triage_table.h"
 
+struct ImDrawList;
+
 namespace viz {
 class GlRenderer;
 }
@@ -130,6 +132,7 @@ struct AppState {
   BevView view;       // shared by both canvases
   bool fit_requested = true;
   CanvasRender canvas[2];
+  const ImDrawList* canvas_draw_list = nullptr;  // this frame's canvas window list (UiComposer)
   viz::GlRenderer* renderer = nullptr;  // owned by the window / headless runner
   Tool tool = Tool::inspect;
   MeasureState measure;

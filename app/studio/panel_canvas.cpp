@@ -252,6 +252,7 @@ void draw_canvas_panel(AppState& s, const ScreenRect& r) {
     ImGui::End();
     return;
   }
+  s.canvas_draw_list = ImGui::GetWindowDrawList();
   if (s.live.compare) {
     const float half = std::floor(r.w * 0.5f);
     draw_one_canvas(s, 0, {r.x, r.y, half - 2, r.h});

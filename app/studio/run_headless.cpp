@@ -12,6 +12,7 @@
 #include "app/studio/runners.h"
 #include "app/studio/studio_actions.h"
 #include "app/studio/studio_ui.h"
+#include "app/studio/ui_composer.h"
 #include "viz/gl_renderer.h"
 #include "viz/headless.h"
 
@@ -41,6 +42,10 @@ int run_headless(AppState& s) {
   ImGui_ImplOpenGL3_Init("#version 330");
   {
     viz::GlRenderer renderer;
+    // OSMesa draws into one buffer that nothing else touches: the previous frame stays there.
+    UiComposer composer(s.args.redraw == "full"        ? Redraw::full
+                        : s.args.redraw == "offscreen" ? Redraw::offscreen
+                                                       : Redraw::preserved);
     s.renderer = &renderer;
     const bool bench = s.args.bench_frames > 0;
     if (bench) prepare_bench(s);
@@ -57,10 +62,7 @@ int run_headless(AppState& s) {
       draw_frame(s, static_cast<float>(w), static_cast<float>(h));
       ImGui::Render();
       const auto t_ui = clock::now();
-      glViewport(0, 0, w, h);
-      glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      composer.render(ImGui::GetDrawData(), s.canvas_draw_list, w, h, kClearColour);
       glFinish();
       if (f >= 5) {
         times.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count());
@@ -74,10 +76,13 @@ int run_headless(AppState& s) {
     if (bench) {
       std::printf("  of which building the UI (CPU, before GL): median %.2f ms\n", summarize_frame_times(ui_times).median);
       std::printf("  process CPU time per frame: %s\n", format_frame_times(summarize_frame_times(cpu_times)).c_str());
+      std::printf("  redraw %s: canvas-only (rest of the UI unchanged) in %d of %d frames\n", redraw_name(composer.mode()),
+                  composer.stats().partial, composer.stats().frames);
     }
     if (!s.args.screenshot.empty()) {
       viz::write_png(s.args.screenshot, ctx.read_pixels());
-      std::printf("wrote %s (%dx%d, layout %s)\n", s.args.screenshot.c_str(), w, h, layout_name(s.layout));
+      std::printf("wrote %s (%dx%d, layout %s, redraw %s: canvas only in %d of %d frames)\n", s.args.screenshot.c_str(), w,
+                  h, layout_name(s.layout), redraw_name(composer.mode()), composer.stats().partial, composer.stats().frames);
     }
     release_gpu_resources(s);
     s.renderer = nullptr;

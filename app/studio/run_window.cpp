@@ -15,6 +15,7 @@
 #include "app/studio/frame_timer.h"
 #include "app/studio/runners.h"
 #include "app/studio/studio_ui.h"
+#include "app/studio/ui_composer.h"
 #include "viz/gl_renderer.h"
 
 namespace app {
@@ -63,6 +64,14 @@ int run_window(AppState& s) {
   int rc = 0;
   {
     viz::GlRenderer renderer;
+    Redraw mode = Redraw::full;
+    if (s.args.redraw == "auto")
+      mode = back_buffer_preserved([win] { glfwSwapBuffers(win); }) ? Redraw::preserved : Redraw::offscreen;
+    else if (s.args.redraw == "preserved")
+      mode = Redraw::preserved;
+    else if (s.args.redraw == "offscreen")
+      mode = Redraw::offscreen;
+    UiComposer composer(mode);
     s.renderer = &renderer;
     if (bench) prepare_bench(s);
     std::vector<double> times, ui_times, cpu_times;
@@ -80,10 +89,7 @@ int run_window(AppState& s) {
       const auto t_ui = clock::now();
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(win, &fb_w, &fb_h);
-      glViewport(0, 0, fb_w, fb_h);
-      glClearColor(0.94f, 0.94f, 0.94f, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT);
-      ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+      composer.render(ImGui::GetDrawData(), s.canvas_draw_list, fb_w, fb_h, kClearColour);
       if (bench) glFinish();  // count the rasterisation, not just the command submission
       glfwSwapBuffers(win);
       const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();
@@ -101,6 +107,8 @@ int run_window(AppState& s) {
                   format_frame_times(summarize_frame_times(times)).c_str());
       std::printf("  of which building the UI (CPU, before GL): median %.2f ms\n", summarize_frame_times(ui_times).median);
       std::printf("  process CPU time per frame: %s\n", format_frame_times(summarize_frame_times(cpu_times)).c_str());
+      std::printf("  redraw %s: canvas-only (rest of the UI unchanged) in %d of %d frames\n", redraw_name(composer.mode()),
+                  composer.stats().partial, composer.stats().frames);
       std::printf("GL: %s\n", reinterpret_cast<const char*>(glGetString(GL_RENDERER)));
     }
     release_gpu_resources(s);

@@ -6,6 +6,9 @@
 
 namespace app {
 
+// What the window shows where no panel draws (both runners clear to it).
+constexpr float kClearColour[4] = {0.94f, 0.94f, 0.94f, 1.0f};
+
 int run_window(AppState& s);
 int run_headless(AppState& s);
 

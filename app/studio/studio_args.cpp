@@ -14,12 +14,19 @@ constexpr const char* kUsage =
     "                           [--select ID] [--layout triage|live|annotate] [--size WxH]\n"
     "                           [--colour height|intensity|a_i|beta]\n"
     "                           [--screenshot out.png] [--bench-frames N] [--bench-sweeps K]\n"
+    "                           [--live] [--ask QUESTION] [--redraw auto|full|offscreen|preserved]\n"
     "  Desktop debugger and annotation tool for SpatialLiDAR-QA.\n"
     "  --screenshot    render the whole UI once through OSMesa (no display needed) and exit\n"
     "  --bench-frames  draw N frames with every layer on and print the median frame time\n"
     "  --bench-sweeps  aggregate K copies of the scan for the benchmark (default 1)\n"
     "  --frames        quit after N frames (scripted runs)\n"
-    "  --ui-map FILE   write the rectangles of the main widgets as JSON (scripted GUI tests)\n";
+    "  --live          run the checkpoint(s) on the selected record at start-up (as the Live\n"
+    "                  panel's button does) and print the answer\n"
+    "  --ask Q         ask the checkpoint(s) the question Q about the shown scan at start-up\n"
+    "  --ui-map FILE   write the rectangles of the main widgets as JSON (scripted GUI tests)\n"
+    "  --redraw        full: draw the whole UI every frame; else only the canvas when nothing\n"
+    "                  else changed, in a window that keeps its back buffer (preserved) or in\n"
+    "                  an offscreen copy (offscreen); auto (default) picks one of those two\n";
 
 void parse_size(const std::string& s, int& w, int& h) {
   int a = 0, b = 0;
@@ -51,13 +58,13 @@ Layout layout_from_name(const std::string& name) {
 
 StudioArgs parse_studio_args(int argc, char** argv) {
   // app::Args skips argv[0] like a subcommand's argv; hand it the program name too.
-  Args args(argc - 1, argv + 1, kUsage);
+  Args args(argc - 1, argv + 1, kUsage, {"live"});
   StudioArgs s;
   s.usage = kUsage;
   s.help = args.help();
   if (s.help) return s;
   args.reject_unknown({"dataroot", "version", "qa", "checkpoint", "checkpoint-b", "traces", "traces-b",
-                       "screenshot", "select", "layout", "size", "bench-frames", "bench-sweeps", "frames", "ui-map", "colour"});
+                       "screenshot", "select", "layout", "size", "bench-frames", "bench-sweeps", "frames", "ui-map", "colour", "redraw", "ask", "live"});
   if (!args.positional().empty())
     throw UsageError("unexpected argument '" + args.positional().front() + "'");
   s.dataroot = args.get("dataroot", "");
@@ -78,6 +85,12 @@ StudioArgs parse_studio_args(int argc, char** argv) {
   s.colour = args.get("colour", "");
   if (!s.colour.empty() && s.colour != "height" && s.colour != "intensity" && s.colour != "a_i" && s.colour != "beta")
     throw UsageError("--colour: expected height, intensity, a_i or beta, got '" + s.colour + "'");
+  s.live = args.has("live");
+  s.ask = args.get("ask", "");
+  if (args.has("ask") && s.ask.empty()) throw UsageError("--ask: expected a question");
+  s.redraw = args.get("redraw", "auto");
+  if (s.redraw != "auto" && s.redraw != "full" && s.redraw != "offscreen" && s.redraw != "preserved")
+    throw UsageError("--redraw: expected auto, full, offscreen or preserved, got '" + s.redraw + "'");
   if (s.bench_frames < 0 || s.bench_sweeps < 1 || s.bench_sweeps > 50 || s.frames < 0)
     throw UsageError("--bench-frames/--frames must be >= 0 and --bench-sweeps in 1..50");
   return s;

@@ -23,6 +23,9 @@ struct StudioArgs {
   int bench_sweeps = 1;  // aggregated sweeps for the benchmark (copies of the scan)
   int frames = 0;        // > 0: quit after this many frames (tests)
   std::string ui_map;    // non-empty: write widget rectangles here (scripted GUI tests)
+  bool live = false;      // run checkpoint A (and B) on the selected record at start-up
+  std::string ask;        // non-empty: ask checkpoint A (and B) this question at start-up
+  std::string redraw = "auto";  // auto | full | offscreen | preserved (see ui_composer.h)
   bool help = false;
   std::string usage;
 };

@@ -79,6 +79,7 @@ void release_gpu_resources(AppState& s) {
 
 void draw_frame(AppState& s, float width, float height) {
   s.ui_map.clear();
+  s.canvas_draw_list = nullptr;
   if (!s.headless) handle_keys(s);
   if (s.triage.dirty) refresh_triage(s);
   const UiLayout l = compute_layout(s.layout, width, height);

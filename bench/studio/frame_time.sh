@@ -3,6 +3,10 @@
 # every layer on, the view panning one pixel per frame: one scan (~30-35k points) and ten
 # aggregated sweeps (~350k). Prints the median, p90 and the process CPU time per frame.
 # Goals (issue 6): median < 16 ms for one scan, < 33 ms for ten sweeps.
+# The canvas is redrawn every frame (the view moves); the rest of the UI is redrawn only when
+# its draw data changed (app/studio/ui_composer.h), and the output says in how many frames
+# only the canvas was. Each case is then run again with --redraw full (the whole UI every
+# frame) as the reference.
 #
 # usage: bench/studio/frame_time.sh BUILD_DIR [FRAMES]
 set -euo pipefail
@@ -24,7 +28,11 @@ xvfb_pid=$!
 for _ in $(seq 50); do [[ -e /tmp/.X11-unix/X${disp#:} ]] && break; sleep 0.1; done
 echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 for sweeps in 1 10; do
-  echo "--- $sweeps sweep(s)"
-  DISPLAY=$disp XDG_CONFIG_HOME=$tmp/xdg "$studio" --dataroot "$tmp/data" --qa "$tmp/qa.jsonl" \
-    --traces "$tmp/traces.jsonl" --size 1280x800 --bench-frames "$frames" --bench-sweeps "$sweeps" 2>/dev/null
+  for redraw in auto full; do
+    echo "--- $sweeps sweep(s), --redraw $redraw"
+    DISPLAY=$disp XDG_CONFIG_HOME=$tmp/xdg "$studio" --dataroot "$tmp/data" --qa "$tmp/qa.jsonl" \
+      --traces "$tmp/traces.jsonl" --size 1280x800 --bench-frames "$frames" --bench-sweeps "$sweeps" \
+      --redraw "$redraw" 2>/dev/null
+  done
 done
+echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -6,10 +6,16 @@ which names temporary paths). On failure a diff image is written next to the out
 comes from the simulator and the QA generator, so an intended change to either changes the
 picture: check the diff, then rerun with --update.
 
+Before that, the frame composer (app/studio/ui_composer.h) is checked: the default run must have
+redrawn only the canvas in at least one of its frames, and give exactly the pixels of a run with
+`--redraw full` (the whole UI every frame); the offscreen-copy variant may differ by rounding
+(at most 2 levels in a channel).
+
 usage: screenshot_test.py --studio BIN --fixture BIN --golden PNG [--update] [--out DIR]"""
 import argparse
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -37,16 +43,41 @@ def main():
         with open(fx["qa"]) as f:
             ids = [json.loads(line)["id"] for line in f if line.strip()]
         select = next(i for i in ids if "/" + SELECT_TASK + "/" in i)
-        out = os.path.join(tmp, "shot.png")
         env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(tmp, "xdg"))
         env.pop("DISPLAY", None)  # prove that no display is needed
-        res = subprocess.run([a.studio, "--dataroot", fx["dataroot"], "--qa", fx["qa"], "--traces", fx["traces"],
-                              "--select", select, "--layout", "triage", "--size", "1280x800", "--screenshot", out],
-                             env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, timeout=180)
-        print(res.stdout.strip())
-        if res.returncode != 0 or not os.path.exists(out):
-            print("FAIL: the studio did not write %s (exit %d)" % (out, res.returncode))
+
+        def shot(name, extra):
+            out = os.path.join(tmp, name)
+            res = subprocess.run([a.studio, "--dataroot", fx["dataroot"], "--qa", fx["qa"], "--traces", fx["traces"],
+                                  "--select", select, "--layout", "triage", "--size", "1280x800", "--screenshot", out]
+                                 + extra, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                 timeout=180)
+            print(res.stdout.strip())
+            if res.returncode != 0 or not os.path.exists(out):
+                print("FAIL: the studio did not write %s (exit %d)" % (out, res.returncode))
+                return None, res.stdout
+            return out, res.stdout
+
+        out, log = shot("shot.png", [])
+        full, _ = shot("shot_full.png", ["--redraw", "full"])
+        offscreen, _ = shot("shot_offscreen.png", ["--redraw", "offscreen"])
+        if not (out and full and offscreen):
             return 1
+        m = re.search(r"canvas only in (\d+) of (\d+) frames", log)
+        if not m or int(m.group(1)) < 1:
+            print("FAIL: the default run never redrew the canvas alone")
+            return 1
+        got, ref = Image(out), Image(full)
+        if got.px != ref.px:
+            n = sum(1 for i in range(0, len(got.px), 3) if got.px[i:i + 3] != ref.px[i:i + 3])
+            print("FAIL: %d pixels differ between the canvas-only redraw and a full redraw" % n)
+            return 1
+        print("ok   canvas-only redraws (%s of %s frames) give exactly the full redraw's pixels" % m.groups())
+        worst = max(abs(x - y) for x, y in zip(Image(offscreen).px, ref.px))
+        if worst > 2:
+            print("FAIL: the offscreen composition differs from a full redraw by %d levels" % worst)
+            return 1
+        print("ok   offscreen composition within %d level(s) of the full redraw" % worst)
         if a.out:
             os.makedirs(a.out, exist_ok=True)
             shutil.copy(out, os.path.join(a.out, "screenshot_triage.png"))

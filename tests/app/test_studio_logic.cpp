@@ -107,7 +107,8 @@ StudioArgs parse(std::vector<std::string> v) {
 TEST(StudioArgs, ParsesEveryFlag) {
   const StudioArgs a = parse({"--dataroot", "/d", "--qa", "q.jsonl", "--traces", "t.jsonl", "--screenshot", "o.png",
                               "--select", "tok/localization/0", "--layout", "annotate", "--size", "1024x640",
-                              "--bench-frames", "50", "--bench-sweeps", "10"});
+                              "--bench-frames", "50", "--bench-sweeps", "10", "--live", "--ask", "Where is the car?",
+                              "--redraw", "full"});
   EXPECT_EQ(a.dataroot, "/d");
   EXPECT_EQ(a.qa, "q.jsonl");
   EXPECT_EQ(a.traces, "t.jsonl");
@@ -118,6 +119,11 @@ TEST(StudioArgs, ParsesEveryFlag) {
   EXPECT_EQ(a.height, 640);
   EXPECT_EQ(a.bench_frames, 50);
   EXPECT_EQ(a.bench_sweeps, 10);
+  EXPECT_TRUE(a.live);
+  EXPECT_EQ(a.ask, "Where is the car?");
+  EXPECT_EQ(a.redraw, "full");
+  EXPECT_FALSE(parse({}).live);
+  EXPECT_EQ(parse({}).redraw, "auto");
   EXPECT_TRUE(parse({"--help"}).help);
 }
 
@@ -128,6 +134,8 @@ TEST(StudioArgs, RejectsBadInput) {
   EXPECT_THROW(parse({"--frobnicate", "1"}), UsageError);
   EXPECT_THROW(parse({"stray"}), UsageError);
   EXPECT_THROW(parse({"--bench-sweeps", "0"}), UsageError);
+  EXPECT_THROW(parse({"--redraw", "sometimes"}), UsageError);
+  EXPECT_THROW(parse({"--ask", ""}), UsageError);
 }
 
 TEST(RecentFiles, TouchOrdersDeduplicatesAndTrims) {
