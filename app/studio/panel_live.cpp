@@ -21,7 +21,11 @@ void side_result(AppState& s, int side) {
   const TraceSet& file = side == 0 ? s.data.traces_a : s.data.traces_b;
   ImGui::TextColored({0.0f, 0.45f, 0.70f, 1.0f}, "%s: %s", side == 0 ? "A" : "B",
                      m.loaded() ? m.description().c_str() : (file.path.empty() ? "nothing open" : file.path.c_str()));
-  if (!err.empty()) ImGui::TextColored({0.8f, 0.2f, 0.0f, 1.0f}, "%s", err.c_str());
+  if (!err.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.8f, 0.2f, 0.0f, 1.0f));
+    ImGui::TextWrapped("%s", err.c_str());
+    ImGui::PopStyleColor();
+  }
   if (trace) {
     ImGui::TextWrapped("answer: %s", trace->answer_text.c_str());
     if (trace->pred_class) ImGui::Text("class: %s", trace->pred_class->c_str());

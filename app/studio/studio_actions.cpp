@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 
 #include "app/studio/annotation_bridge.h"
@@ -33,6 +34,9 @@ void init_state(AppState& s, const StudioArgs& args) {
   for (int c = 0; c < kNumPointColours; ++c)
     if (args.colour == point_colour_name(static_cast<PointColour>(c))) s.layers.colour = static_cast<PointColour>(c);
   s.data.aggregated_sweeps = std::max(1, args.bench_sweeps);
+  if (!args.layers.empty())
+    for (int i = 0; i < kNumLayerToggles; ++i)
+      layer_flag(s.layers, i) = ("," + args.layers + ",").find("," + std::string(kLayerKeys[i]) + ",") != std::string::npos;
   s.recent_path = recent_files_path();
   std::string warning;
   s.recent = load_recent_files(s.recent_path, &warning);
@@ -65,6 +69,23 @@ void init_state(AppState& s, const StudioArgs& args) {
     }
   } else if (!s.triage.view.empty()) {
     select_record(s, s.triage.rows[s.triage.view.front()].record);
+  }
+  // --live / --ask: what the Live panel's buttons do, with the outcome on the start-up log.
+  // Words outside the vocabulary are an answer (named), not a failure; anything else fails.
+  auto live = [&s](const std::string& question) {
+    for (int side = 0; side < 2; ++side) {
+      if (side == 1 && !s.live.model_b.loaded()) break;
+      run_live(s, side, question);
+      s.startup_log.push_back(live_summary(s, side));
+      const std::string& err = side == 0 ? s.live.error_a : s.live.error_b;
+      if (!err.empty() && s.live.unknown_words.empty()) s.startup_failed = true;
+    }
+  };
+  if (args.live) live("");
+  if (!args.ask.empty()) {
+    s.live.question = args.ask;
+    s.live.unknown_words.clear();
+    live(args.ask);
   }
 }
 
@@ -302,6 +323,39 @@ void run_live(AppState& s, int side, const std::string& question) {
   } catch (const std::exception& e) {
     err = e.what();
   }
+}
+
+std::string live_summary(const AppState& s, int side) {
+  const std::string who = side == 0 ? "live A" : "live B";
+  const std::string& err = side == 0 ? s.live.error_a : s.live.error_b;
+  if (!err.empty()) {
+    std::string line = who + ": " + err;
+    if (!s.live.unknown_words.empty()) {
+      line += "; unknown words:";
+      for (const auto& w : s.live.unknown_words) line += " '" + w + "'";
+    }
+    return line;
+  }
+  const auto& t = side == 0 ? s.live.trace_a : s.live.trace_b;
+  if (!t) return who + ": no answer yet";
+  const auto& for_id = side == 0 ? s.live.trace_a_for : s.live.trace_b_for;
+  const LiveAnswer& timing = side == 0 ? s.live.timing_a : s.live.timing_b;
+  char buf[160];
+  std::string line = who + " on " + (for_id.empty() ? std::string("the typed question") : for_id) + ": answer '" +
+                     t->answer_text + "'";
+  if (t->pred_class) line += ", class " + *t->pred_class;
+  if (t->pred_xy) {
+    std::snprintf(buf, sizeof buf, ", p^ = (%.2f, %.2f)", (*t->pred_xy)[0], (*t->pred_xy)[1]);
+    line += buf;
+  }
+  float amax = 0;
+  for (const auto& p : t->proposals) amax = std::max(amax, p.alpha);
+  std::snprintf(buf, sizeof buf, "; %zu proposals (alpha max %.3f, j* = %d), |N_ref| = %zu (beta), %zu point tokens (a_i)",
+                t->proposals.size(), amax, t->j_star, t->beta_index.size(), t->token_a.size());
+  line += buf;
+  std::snprintf(buf, sizeof buf, "; encode %s%.1f ms, answer %.1f ms", timing.encoding_cached ? "(cached) " : "",
+                timing.encode_ms, timing.answer_ms);
+  return line + buf;
 }
 
 void undo_action(AppState& s) {

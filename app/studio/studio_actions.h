@@ -36,6 +36,9 @@ void apply_triage_filter(AppState& s);
 
 // Runs the side's checkpoint on the selected record's question (question = "") or on `question`.
 void run_live(AppState& s, int side, const std::string& question);
+// One line on side `side`'s last live run: the answer and what its trace holds (proposals with
+// alpha, N_ref with beta, point tokens with a_i) and the times, or the error and unknown words.
+std::string live_summary(const AppState& s, int side);
 
 void undo_action(AppState& s);
 void redo_action(AppState& s);

@@ -1,5 +1,6 @@
 #include "app/studio/studio_args.h"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "app/cli/args.h"
@@ -14,12 +15,15 @@ constexpr const char* kUsage =
     "                           [--select ID] [--layout triage|live|annotate] [--size WxH]\n"
     "                           [--colour height|intensity|a_i|beta]\n"
     "                           [--screenshot out.png] [--bench-frames N] [--bench-sweeps K]\n"
-    "                           [--live] [--ask QUESTION] [--redraw auto|full|offscreen|preserved]\n"
+    "                           [--layers L1,L2,...] [--live] [--ask QUESTION]\n"
+    "                           [--redraw auto|full|offscreen|preserved]\n"
     "  Desktop debugger and annotation tool for SpatialLiDAR-QA.\n"
     "  --screenshot    render the whole UI once through OSMesa (no display needed) and exit\n"
     "  --bench-frames  draw N frames with every layer on and print the median frame time\n"
     "  --bench-sweeps  aggregate K copies of the scan for the benchmark (default 1)\n"
     "  --frames        quit after N frames (scripted runs)\n"
+    "  --layers        canvas layers shown at start: points, boxes, proposals, n_ref, arrows,\n"
+    "                  pred_truth, rings, or none (default: all)\n"
     "  --live          run the checkpoint(s) on the selected record at start-up (as the Live\n"
     "                  panel's button does) and print the answer\n"
     "  --ask Q         ask the checkpoint(s) the question Q about the shown scan at start-up\n"
@@ -64,7 +68,7 @@ StudioArgs parse_studio_args(int argc, char** argv) {
   s.help = args.help();
   if (s.help) return s;
   args.reject_unknown({"dataroot", "version", "qa", "checkpoint", "checkpoint-b", "traces", "traces-b",
-                       "screenshot", "select", "layout", "size", "bench-frames", "bench-sweeps", "frames", "ui-map", "colour", "redraw", "ask", "live"});
+                       "screenshot", "select", "layout", "size", "bench-frames", "bench-sweeps", "frames", "ui-map", "colour", "redraw", "ask", "live", "layers"});
   if (!args.positional().empty())
     throw UsageError("unexpected argument '" + args.positional().front() + "'");
   s.dataroot = args.get("dataroot", "");
@@ -85,6 +89,20 @@ StudioArgs parse_studio_args(int argc, char** argv) {
   s.colour = args.get("colour", "");
   if (!s.colour.empty() && s.colour != "height" && s.colour != "intensity" && s.colour != "a_i" && s.colour != "beta")
     throw UsageError("--colour: expected height, intensity, a_i or beta, got '" + s.colour + "'");
+  s.layers = args.get("layers", "");
+  if (args.has("layers")) {
+    size_t a = 0;
+    while (a <= s.layers.size()) {
+      const size_t b = std::min(s.layers.find(',', a), s.layers.size());
+      const std::string key = s.layers.substr(a, b - a);
+      bool known = key == "none";
+      for (const char* k : kLayerKeys) known = known || key == k;
+      if (!known)
+        throw UsageError("--layers: unknown layer '" + key +
+                         "' (points, boxes, proposals, n_ref, arrows, pred_truth, rings, none)");
+      a = b + 1;
+    }
+  }
   s.live = args.has("live");
   s.ask = args.get("ask", "");
   if (args.has("ask") && s.ask.empty()) throw UsageError("--ask: expected a question");

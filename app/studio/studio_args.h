@@ -12,6 +12,9 @@ const char* layout_name(Layout l);
 // "triage" | "live" | "annotate"; throws UsageError otherwise.
 Layout layout_from_name(const std::string& name);
 
+// Command-line names of the canvas layers, in the order of the number keys 1..7.
+constexpr const char* kLayerKeys[7] = {"points", "boxes", "proposals", "n_ref", "arrows", "pred_truth", "rings"};
+
 struct StudioArgs {
   std::string dataroot, version, qa, checkpoint, checkpoint_b, traces, traces_b;
   std::string screenshot;  // non-empty: render one frame headless to this PNG and exit
@@ -23,6 +26,7 @@ struct StudioArgs {
   int bench_sweeps = 1;  // aggregated sweeps for the benchmark (copies of the scan)
   int frames = 0;        // > 0: quit after this many frames (tests)
   std::string ui_map;    // non-empty: write widget rectangles here (scripted GUI tests)
+  std::string layers;     // "" = every layer on; else the comma-separated kLayerKeys shown ("none": none)
   bool live = false;      // run checkpoint A (and B) on the selected record at start-up
   std::string ask;        // non-empty: ask checkpoint A (and B) this question at start-up
   std::string redraw = "auto";  // auto | full | offscreen | preserved (see ui_composer.h)

@@ -29,4 +29,10 @@ if(Python3_FOUND)
                    --studio $<TARGET_FILE:spatiallidar-studio> --fixture $<TARGET_FILE:studio_fixture>
                    --keep ${CMAKE_CURRENT_BINARY_DIR}/gui_test)
   set_tests_properties(studio_gui_xdotool PROPERTIES LABELS "gui" TIMEOUT 600)
+  # The real checkpoint run live in the studio; skipped (exit 77) in a build without libtorch.
+  add_test(NAME studio_live_checkpoint
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/live_test.py
+                   --studio $<TARGET_FILE:spatiallidar-studio> --fixture $<TARGET_FILE:studio_fixture>
+                   --checkpoint ${PROJECT_SOURCE_DIR}/assets/model/spatiallidar_lm.ckpt --out ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(studio_live_checkpoint PROPERTIES LABELS "gui" SKIP_RETURN_CODE 77 TIMEOUT 300)
 endif()

@@ -108,7 +108,7 @@ TEST(StudioArgs, ParsesEveryFlag) {
   const StudioArgs a = parse({"--dataroot", "/d", "--qa", "q.jsonl", "--traces", "t.jsonl", "--screenshot", "o.png",
                               "--select", "tok/localization/0", "--layout", "annotate", "--size", "1024x640",
                               "--bench-frames", "50", "--bench-sweeps", "10", "--live", "--ask", "Where is the car?",
-                              "--redraw", "full"});
+                              "--redraw", "full", "--layers", "points,n_ref"});
   EXPECT_EQ(a.dataroot, "/d");
   EXPECT_EQ(a.qa, "q.jsonl");
   EXPECT_EQ(a.traces, "t.jsonl");
@@ -122,6 +122,7 @@ TEST(StudioArgs, ParsesEveryFlag) {
   EXPECT_TRUE(a.live);
   EXPECT_EQ(a.ask, "Where is the car?");
   EXPECT_EQ(a.redraw, "full");
+  EXPECT_EQ(a.layers, "points,n_ref");
   EXPECT_FALSE(parse({}).live);
   EXPECT_EQ(parse({}).redraw, "auto");
   EXPECT_TRUE(parse({"--help"}).help);
@@ -136,6 +137,8 @@ TEST(StudioArgs, RejectsBadInput) {
   EXPECT_THROW(parse({"--bench-sweeps", "0"}), UsageError);
   EXPECT_THROW(parse({"--redraw", "sometimes"}), UsageError);
   EXPECT_THROW(parse({"--ask", ""}), UsageError);
+  EXPECT_THROW(parse({"--layers", "points,lasers"}), UsageError);
+  EXPECT_THROW(parse({"--layers", ""}), UsageError);
 }
 
 TEST(RecentFiles, TouchOrdersDeduplicatesAndTrims) {
