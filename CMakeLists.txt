@@ -18,8 +18,8 @@ if(SL_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
-include(cmake/helpers.cmake)
 include(GNUInstallDirs)
+include(cmake/helpers.cmake)
 
 # All dependencies are Debian packages (see scripts/setup.sh).
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -37,6 +37,14 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/viz/CMakeLists.txt)
 endif()
 add_subdirectory(app)
 add_subdirectory(tests)
+# sl_net is compiled -fPIC because it goes into a run-time module (app/cli, sl_add_module);
+# the tests that reuse its precompiled header must be compiled -fPIC too (not an
+# executable's -fPIE) for GCC to accept it.
+foreach(t net_unit_tests net_train_tests)
+  if(TARGET ${t})
+    target_compile_options(${t} PRIVATE -fPIC)
+  endif()
+endforeach()
 add_subdirectory(bench)
 if(SL_FUZZ)  # libFuzzer targets of the loaders (scripts/fuzz.sh)
   add_subdirectory(fuzz)

@@ -57,16 +57,18 @@ sl_warnings(sl_viz)
 add_library(sl_viz_headless STATIC headless_context.cpp headless_renderer.cpp png_io.cpp)
 target_link_libraries(sl_viz_headless PUBLIC sl_viz PRIVATE PkgConfig::SL_OSMESA PkgConfig::SL_SPNG)
 sl_warnings(sl_viz_headless)
-# `render --checkpoint` computes traces through the network's inference API when it is built.
-if(TARGET sl_net)
-  target_compile_definitions(sl_viz_headless INTERFACE SL_HAVE_NET=1)
-endif()
 
-# VTK export (`spatiallidar export-vtp`); VTK headers stay in vtp_export.cpp.
+# VTK export (`spatiallidar export-vtp`). VTK headers stay in vtp_export.cpp, and VTK is
+# linked only by the run-time module libspatiallidar_vtp.so; sl_viz_vtp is the small
+# forwarder programs link (vtp_loader.cpp), so they map VTK only when they export.
 find_package(VTK COMPONENTS IOXML CommonCore CommonDataModel QUIET)
 if(VTK_FOUND)
-  add_library(sl_viz_vtp STATIC vtp_export.cpp)
-  target_link_libraries(sl_viz_vtp PUBLIC sl_model PRIVATE ${VTK_LIBRARIES})
+  sl_add_module(sl_mod_vtp FILE libspatiallidar_vtp.so SOURCES vtp_export.cpp vtp_module.cpp LIBS ${VTK_LIBRARIES})
+  target_include_directories(sl_mod_vtp PRIVATE ${PROJECT_SOURCE_DIR})
+  target_link_libraries(sl_mod_vtp PRIVATE Eigen3::Eigen)
+  add_library(sl_viz_vtp STATIC vtp_loader.cpp)
+  target_link_libraries(sl_viz_vtp PUBLIC sl_model)
+  add_dependencies(sl_viz_vtp sl_mod_vtp)
   sl_warnings(sl_viz_vtp)
   target_link_libraries(sl_viz_headless PUBLIC sl_viz_vtp)
   target_compile_definitions(sl_viz_headless PUBLIC SL_HAVE_VTK=1)

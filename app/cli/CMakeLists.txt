@@ -1,30 +1,46 @@
-# `spatiallidar`: one executable, one cmd_<name>.cpp per subcommand. The parts that
-# need libtorch or the headless renderer are linked only when they are built.
-add_library(sl_cli_args STATIC args.cpp)
+# `spatiallidar`: one executable, one cmd_<name>.cpp per subcommand. The subcommands that
+# need libtorch live in the run-time module libspatiallidar_net.so (net_module.cpp) that
+# the program loads only for them (net_commands.cpp forwards), so `render`, `sim`, `info`
+# and `qa` start without mapping libtorch. PCD reading (PCL) and .vtp export (VTK) are
+# modules of model/io and viz in the same way (cmake/helpers.cmake: sl_add_module).
+add_library(sl_cli_args STATIC args.cpp dataset_args.cpp)
 target_include_directories(sl_cli_args PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sl_cli_args PUBLIC sl_model)
 sl_warnings(sl_cli_args)
 
-add_executable(spatiallidar main.cpp dataset_args.cpp)
+add_executable(spatiallidar main.cpp)
 target_link_libraries(spatiallidar PRIVATE sl_cli_args sl_model)
+# Only what a command uses at start-up is loaded: a shared library nothing references is not
+# recorded as needed.
+target_link_options(spatiallidar PRIVATE -Wl,--as-needed)
 sl_warnings(spatiallidar)
+install(TARGETS spatiallidar RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Each subcommand file is added by the part that owns it; a missing one is served by
 # cmd_unavailable.cpp so the program always links and says what is not built.
-set(SL_CLI_COMMANDS sim info qa render export_vtp pretrain_encoder train eval ask)
-set(missing "")
-# Subcommands that need the network are left out of a build without libtorch.
+set(SL_CLI_COMMANDS sim info qa render export_vtp)
+# Subcommands that need the network: in the module when sl_net is built, else unavailable.
 set(SL_NET_COMMANDS pretrain_encoder train eval ask)
+set(missing "")
 foreach(cmd IN LISTS SL_CLI_COMMANDS)
-  set(needs_net OFF)
-  if(cmd IN_LIST SL_NET_COMMANDS AND NOT TARGET sl_net)
-    set(needs_net ON)
-  endif()
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_${cmd}.cpp AND NOT needs_net)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_${cmd}.cpp)
     target_sources(spatiallidar PRIVATE cmd_${cmd}.cpp)
   else()
     list(APPEND missing ${cmd})
   endif()
 endforeach()
+if(TARGET sl_net)
+  set(net_sources net_module.cpp)
+  foreach(cmd IN LISTS SL_NET_COMMANDS)
+    list(APPEND net_sources cmd_${cmd}.cpp)
+  endforeach()
+  sl_add_module(sl_mod_net FILE libspatiallidar_net.so SOURCES ${net_sources} LIBS sl_net sl_cli_args)
+  target_sources(spatiallidar PRIVATE net_commands.cpp)
+  target_compile_definitions(spatiallidar PRIVATE SL_HAVE_NET=1)
+  add_dependencies(spatiallidar sl_mod_net)
+else()
+  list(APPEND missing ${SL_NET_COMMANDS})
+endif()
 if(missing)
   list(JOIN missing "," missing_csv)
   target_sources(spatiallidar PRIVATE cmd_unavailable.cpp)
@@ -33,9 +49,6 @@ if(missing)
     target_compile_definitions(spatiallidar PRIVATE SL_MISSING_${cmd})
   endforeach()
 endif()
-# Libraries the subcommands need (targets that exist in this build).
-foreach(lib sl_viz_headless sl_net)
-  if(TARGET ${lib})
-    target_link_libraries(spatiallidar PRIVATE ${lib})
-  endif()
-endforeach()
+if(TARGET sl_viz_headless)
+  target_link_libraries(spatiallidar PRIVATE sl_viz_headless)
+endif()

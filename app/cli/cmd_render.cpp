@@ -24,7 +24,7 @@
 #include "viz/headless.h"
 #include "viz/recipe.h"
 #ifdef SL_HAVE_NET
-#include "model/net/inference.h"
+#include "app/cli/net_bridge.h"
 #endif
 
 namespace app {
@@ -221,17 +221,10 @@ int cmd_render(int argc, char** argv) {
   std::vector<model::Trace> computed;
   if (args.has("checkpoint")) {
 #ifdef SL_HAVE_NET
-    std::string ck = args.required("checkpoint");
-    if (ck == "default") ck = model::default_checkpoint_path();
-    model::InferenceSession session = model::InferenceSession::load(ck);
-    computed.reserve(jobs.size());
-    for (auto& j : jobs) {
-      if (!j.qa) throw UsageError("--checkpoint needs --qa and --id (or --ids of QA ids): a question to answer");
-      model::Scene s = ds.keyframes[j.scene_index];
-      model::load_points(s);
-      session.encode(s);
-      computed.push_back(session.answer(j.qa->question, j.qa->id));
-    }
+    // libtorch is loaded here, and only here (libspatiallidar_net.so).
+    std::vector<NetTraceJob> net_jobs;
+    for (const auto& j : jobs) net_jobs.push_back({j.scene_index, j.qa});
+    computed = net_traces(args.required("checkpoint"), ds, net_jobs);
     for (size_t i = 0; i < jobs.size(); ++i) jobs[i].trace = &computed[i];
 #else
     throw UsageError("--checkpoint needs a build with the network (configure with -DSL_WITH_TORCH=ON so sl_net is "

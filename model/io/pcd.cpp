@@ -1,4 +1,4 @@
-// PCD scans through PCL (pcl::io::loadPCDFile, PointXYZI), with an optional boxes sidecar
+// PCD scans (read through PCL by a run-time module: pcd_pcl.cpp), with an optional boxes sidecar
 // <name>.boxes.json beside each scan. Points and boxes are taken to be in this project's
 // sensor frame already (+x right, +y forward, +z up): a PCD file carries no calibration.
 #include <algorithm>
@@ -6,37 +6,23 @@
 #include <filesystem>
 
 #include <nlohmann/json.hpp>
-#include <pcl/io/pcd_io.h>
-#include <pcl/point_types.h>
 
+#include "model/io/module_loader.h"
 #include "model/io/parsers.h"
 
 namespace model::io {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
+// PCL lives in libspatiallidar_pcd.so (pcd_pcl.cpp), loaded the first time a .pcd is read.
 std::vector<LidarPoint> read_pcd_points(const std::string& path) {
   if (!fs::is_regular_file(path)) throw DataError(path + ": scan file missing");
-  pcl::PointCloud<pcl::PointXYZI> cloud;
-  pcl::PCDReader reader;
-  int rc = -1;
-  try {
-    rc = reader.read(path, cloud);
-  } catch (const std::exception& e) {
-    throw DataError(path + ": unreadable PCD file (" + e.what() + ")");
-  }
-  if (rc < 0) throw DataError(path + ": unreadable PCD file (PCL PCDReader error " + std::to_string(rc) + ")");
+  using ReadFn = int(const char*, std::vector<LidarPoint>*, std::string*);
+  static ReadFn* const read = reinterpret_cast<ReadFn*>(
+      module_symbol("libspatiallidar_pcd.so", "PCD scans through PCL", "sl_pcd_read_points"));
   std::vector<LidarPoint> pts;
-  pts.reserve(cloud.size());
-  for (size_t i = 0; i < cloud.size(); ++i) {
-    const pcl::PointXYZI& p = cloud[i];
-    const float v[4] = {p.x, p.y, p.z, p.intensity};
-    static const char* const kFields[] = {"x", "y", "z", "intensity"};
-    for (int k = 0; k < 4; ++k)
-      if (!std::isfinite(v[k]))
-        throw DataError(path + ": point " + std::to_string(i) + ": field '" + kFields[k] + "': expected a finite value");
-    pts.push_back({p.x, p.y, p.z, p.intensity, 0.0f});
-  }
+  std::string error;
+  if (read(path.c_str(), &pts, &error) != 0) throw DataError(error);
   return pts;
 }
 

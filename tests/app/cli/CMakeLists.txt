@@ -1,3 +1,13 @@
 # The `spatiallidar` program itself, run as a user would.
 add_test(NAME cli_info COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/info_test.sh $<TARGET_FILE:spatiallidar>)
 set_tests_properties(cli_info PROPERTIES LABELS "cli" TIMEOUT 120)
+# What the program loads: no libtorch / PCL / VTK for `render`, modules named when missing.
+set(sl_have_net 0)
+if(TARGET sl_mod_net)
+  set(sl_have_net 1)
+endif()
+if(TARGET sl_mod_vtp)
+  add_test(NAME cli_render_modules
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_modules_test.sh $<TARGET_FILE:spatiallidar> ${sl_have_net})
+  set_tests_properties(cli_render_modules PROPERTIES LABELS "cli" TIMEOUT 300)
+endif()
