@@ -1,6 +1,5 @@
 // Headless rendering: an OSMesa (llvmpipe) OpenGL 3.3 core context drawing into a CPU
-// RGBA buffer, a Figure rendered into it, and a fast PNG writer (libspng, level 1, no
-// filter). No display is needed. Library target: sl_viz_headless.
+// RGBA buffer, a Figure rendered into it, and a fast PNG writer (libspng). No display is needed. Library target: sl_viz_headless.
 #pragma once
 
 #include <cstdint>
@@ -65,9 +64,19 @@ class HeadlessRenderer {
   std::unique_ptr<GlRenderer> renderer_;
 };
 
-// PNG through libspng: RGB (alpha dropped when fully opaque) or RGBA, compression
-// level 1, no row filter. Writes to path + ".tmp" and renames. Throws naming the file.
-void write_png(const std::string& path, const Image& img);
+// How write_png compresses: zlib level and strategy, PNG row filter. The defaults are the
+// measured best time for figure images (bench_viz_render BM_Png: size and time of each).
+enum class PngFilter { none, sub, up, paeth, adaptive };
+enum class PngStrategy { standard, filtered, rle, huffman_only };
+struct PngOptions {
+  int level = 1;  // zlib 0..9
+  PngFilter filter = PngFilter::none;
+  PngStrategy strategy = PngStrategy::standard;
+};
+
+// PNG through libspng: RGB (alpha dropped when fully opaque) or RGBA. Writes to
+// path + ".tmp" and renames. Throws naming the file.
+void write_png(const std::string& path, const Image& img, const PngOptions& options = {});
 // Reads an 8-bit RGB/RGBA PNG into RGBA (for golden tests). Throws naming the file.
 Image read_png(const std::string& path);
 

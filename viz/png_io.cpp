@@ -1,5 +1,8 @@
-// PNG through libspng. Figures are written at compression level 1 without row filters:
-// ~9 ms for 1024x1024 RGB against ~90 ms for stb_image_write (NOTES-DEPS, timing).
+// PNG through libspng. Figures are written at zlib level 1 without row filters: of the
+// choices measured on the 1024x1024 scene figure (bench_viz_render BM_Png, CPU time) it is
+// the fastest that compresses: 11.6 ms / 188 KiB, against level 0 9.8 ms / 3 MiB, RLE
+// 13.0 ms / 277 KiB, up filter 16.5 ms / 195 KiB, adaptive filters 62 ms / 199 KiB,
+// level 6 31 ms / 146 KiB (stb_image_write: ~90 ms, NOTES-DEPS).
 #include <spng.h>
 
 #include <cstdio>
@@ -25,9 +28,30 @@ void check(int rc, const std::string& path, const char* what) {
   if (rc != 0) throw std::runtime_error(path + ": " + what + ": " + spng_strerror(rc));
 }
 
+int spng_filter(PngFilter f) {
+  switch (f) {
+    case PngFilter::none: return SPNG_DISABLE_FILTERING;
+    case PngFilter::sub: return SPNG_FILTER_CHOICE_SUB;
+    case PngFilter::up: return SPNG_FILTER_CHOICE_UP;
+    case PngFilter::paeth: return SPNG_FILTER_CHOICE_PAETH;
+    case PngFilter::adaptive: return SPNG_FILTER_CHOICE_ALL;
+  }
+  return SPNG_DISABLE_FILTERING;
+}
+
+int zlib_strategy(PngStrategy s) {
+  switch (s) {
+    case PngStrategy::standard: return 0;      // Z_DEFAULT_STRATEGY
+    case PngStrategy::filtered: return 1;      // Z_FILTERED
+    case PngStrategy::huffman_only: return 2;  // Z_HUFFMAN_ONLY
+    case PngStrategy::rle: return 3;           // Z_RLE
+  }
+  return 0;
+}
+
 }  // namespace
 
-void write_png(const std::string& path, const Image& img) {
+void write_png(const std::string& path, const Image& img, const PngOptions& options) {
   if (img.width <= 0 || img.height <= 0 || img.rgba.size() != size_t(img.width) * img.height * 4)
     throw std::runtime_error(path + ": image to write has an inconsistent size");
   bool opaque = true;
@@ -45,8 +69,11 @@ void write_png(const std::string& path, const Image& img) {
     ihdr.bit_depth = 8;
     ihdr.color_type = opaque ? SPNG_COLOR_TYPE_TRUECOLOR : SPNG_COLOR_TYPE_TRUECOLOR_ALPHA;
     check(spng_set_ihdr(ctx.get(), &ihdr), path, "spng_set_ihdr");
-    check(spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, 1), path, "compression level");
-    check(spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, SPNG_DISABLE_FILTERING), path, "filter choice");
+    if (options.level < 0 || options.level > 9) throw std::runtime_error(path + ": PNG compression level must be 0..9");
+    check(spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_LEVEL, options.level), path, "compression level");
+    check(spng_set_option(ctx.get(), SPNG_IMG_COMPRESSION_STRATEGY, zlib_strategy(options.strategy)), path,
+          "compression strategy");
+    check(spng_set_option(ctx.get(), SPNG_FILTER_CHOICE, spng_filter(options.filter)), path, "filter choice");
     if (!opaque) {
       check(spng_encode_image(ctx.get(), img.rgba.data(), img.rgba.size(), SPNG_FMT_PNG, SPNG_ENCODE_FINALIZE), path,
             "encode");
