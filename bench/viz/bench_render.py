@@ -1,14 +1,24 @@
 #!/usr/bin/python3
-"""Whole-process timing of a 1024x1024 `scene` figure (~35k points, ~70 boxes, PNG written):
-`spatiallidar render` against matplotlib drawing the same scan and boxes the way the
-nuScenes devkit renders BEV (mpl_bev.py), in one run, alternating, N times each.
-Prints the medians of wall time and of CPU time (user + sys of the process and its
-threads; steadier than wall time when other jobs share the cores) and their ratios.
-Goal (figures issue): matplotlib / spatiallidar >= 20.
+"""Side-by-side timing of 1024x1024 `scene` figures (~35k points, ~70 boxes, PNG written):
+`spatiallidar render` against matplotlib drawing the same scans and boxes the way the
+nuScenes devkit renders BEV (mpl_bev.py), in one run, the two alternating, N times each.
 
-usage: bench_render.py [--bin build/app/cli/spatiallidar] [--repeats 7] [--dataroot D --sample T]
-Without --dataroot it simulates one keyframe with `spatiallidar sim` (the seed with the
-most boxes among a few) in a temporary folder."""
+  (a) whole process, one figure: `render --sample T --out f.png` vs `mpl_bev.py ... f.png`
+      and, as the before-and-after of the module split, the same render with the three
+      run-time modules preloaded (libtorch, PCL and VTK mapped at start-up, as every
+      render did before they became modules)
+  (b) a batch of K figures in one process, the way a paper's figure set is made:
+      `render --ids ids.txt --figure scene --out DIR` vs `mpl_bev.py --batch ... K tokens`;
+      per figure = batch time / K, and the marginal figure = (batch - single) / (K - 1)
+
+Prints medians of wall time and of CPU time (user + sys of the process and its threads;
+steadier than wall time when other jobs share the cores), their ratios, and the load
+average before and after. Goal (figures issue): matplotlib / spatiallidar >= 20 for (a).
+
+usage: bench_render.py [--bin build/app/cli/spatiallidar] [--repeats 7] [--batch 10]
+Simulates one scene of --batch keyframes with `spatiallidar sim` (the first seed with a
+keyframe of >= 70 boxes, else the one with the most) in a temporary folder; (a) draws
+its keyframe with the most boxes."""
 import argparse
 import glob
 import json
@@ -21,6 +31,7 @@ import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(os.path.dirname(HERE))
+VERSION = "v1.0-sim"
 
 
 def find_bin():
@@ -30,10 +41,10 @@ def find_bin():
     return max(cands, key=os.path.getmtime)
 
 
-def run_timed(cmd):
+def run_timed(cmd, env=None):
     """Wall seconds and CPU seconds (user + sys, children included) of one process."""
     t0 = time.perf_counter()
-    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, env=env)
     _, status, ru = os.wait4(p.pid, 0)
     wall = time.perf_counter() - t0
     err = p.stderr.read().decode()
@@ -43,61 +54,109 @@ def run_timed(cmd):
     return wall, ru.ru_utime + ru.ru_stime
 
 
-def keyframe_stats(dataroot, version):
-    tab = lambda n: json.load(open(os.path.join(dataroot, version, n + ".json")))
+def keyframes(dataroot):
+    """[(sample token, boxes, points)] of the LIDAR_TOP keyframes, in timestamp order."""
+    tab = lambda n: json.load(open(os.path.join(dataroot, VERSION, n + ".json")))
     counts = {}
     for a in tab("sample_annotation"):
         counts[a["sample_token"]] = counts.get(a["sample_token"], 0) + 1
-    best = max(counts, key=counts.get)
-    sd = next(r for r in tab("sample_data") if r["sample_token"] == best and r["is_key_frame"])
-    n_pts = os.path.getsize(os.path.join(dataroot, sd["filename"])) // 20
-    return best, counts[best], n_pts
+    out = []
+    for sd in sorted(tab("sample_data"), key=lambda r: r["timestamp"]):
+        if sd["is_key_frame"] and "LIDAR_TOP" in sd["filename"]:
+            n_pts = os.path.getsize(os.path.join(dataroot, sd["filename"])) // 20
+            out.append((sd["sample_token"], counts.get(sd["sample_token"], 0), n_pts))
+    return out
+
+
+def loadavg():
+    return open("/proc/loadavg").read().split()[:3]
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--bin", default=None)
     ap.add_argument("--repeats", type=int, default=7)
-    ap.add_argument("--dataroot")
-    ap.add_argument("--version", default="v1.0-sim")
-    ap.add_argument("--sample")
+    ap.add_argument("--batch", type=int, default=10, help="figures per batch for (b)")
     args = ap.parse_args()
     binary = args.bin or find_bin()
     work = tempfile.mkdtemp(prefix="sl_bench_viz_")
-    dataroot = args.dataroot
-    if not dataroot:
-        best = None
-        for seed in range(1, 9):
-            d = os.path.join(work, "sim%d" % seed)
-            subprocess.run([binary, "sim", "--out", d, "--scenes", "1", "--frames", "1", "--seed", str(seed)],
-                           check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-            tok, nb, npts = keyframe_stats(d, args.version)
-            if best is None or nb > best[2]:
-                best = (d, tok, nb, npts)
-            if nb >= 70:
-                break
-        dataroot, sample, n_boxes, n_pts = best
-    else:
-        tok, n_boxes, n_pts = keyframe_stats(dataroot, args.version)
-        sample = args.sample or tok
-    print("scan: %s sample %s: %d points, %d boxes; %d repeats each" % (dataroot, sample, n_pts, n_boxes, args.repeats))
+    best = None
+    for seed in range(1, 13):
+        d = os.path.join(work, "sim%d" % seed)
+        subprocess.run([binary, "sim", "--out", d, "--scenes", "1", "--frames", str(args.batch), "--seed", str(seed),
+                        "--quiet"], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        kf = keyframes(d)
+        most = max(k[1] for k in kf)
+        if best is None or most > best[2]:
+            best = (d, kf, most)
+        if most >= 70:
+            break
+    dataroot, kf, _ = best
+    sample, n_boxes, n_pts = max(kf, key=lambda k: k[1])  # (a) draws the keyframe with the most boxes
+    tokens = [k[0] for k in kf]
+    print("binary: %s" % binary)
+    print("(a) scan: %s sample %s: %d points, %d boxes" % (dataroot, sample, n_pts, n_boxes))
+    print("(b) batch: %d keyframes of the same scene, %d-%d points, %d-%d boxes" %
+          (len(kf), min(k[2] for k in kf), max(k[2] for k in kf), min(k[1] for k in kf), max(k[1] for k in kf)))
+    print("%d alternating repeats each; load average before: %s" % (args.repeats, " ".join(loadavg())))
 
-    ours = [binary, "render", "--dataroot", dataroot, "--sample", sample, "--figure", "scene", "--size", "1024",
-            "--out", os.path.join(work, "ours.png")]
-    mpl = ["/usr/bin/python3", os.path.join(HERE, "mpl_bev.py"), dataroot, args.version, sample,
-           os.path.join(work, "mpl.png")]
-    run_timed(ours)  # warm the page cache for both
-    run_timed(mpl)
-    t_ours, t_mpl = [], []
+    ids = os.path.join(work, "ids.txt")
+    with open(ids, "w") as f:
+        f.write("\n".join(tokens) + "\n")
+    os.makedirs(os.path.join(work, "ours_batch"), exist_ok=True)
+    os.makedirs(os.path.join(work, "mpl_batch"), exist_ok=True)
+    py = "/usr/bin/python3"
+    cmds = {
+        "ours_1": [binary, "render", "--dataroot", dataroot, "--sample", sample, "--figure", "scene", "--size", "1024",
+                   "--out", os.path.join(work, "ours.png")],
+        "mpl_1": [py, os.path.join(HERE, "mpl_bev.py"), dataroot, VERSION, sample, os.path.join(work, "mpl.png")],
+        "ours_k": [binary, "render", "--dataroot", dataroot, "--ids", ids, "--figure", "scene", "--size", "1024",
+                   "--out", os.path.join(work, "ours_batch")],
+        "mpl_k": [py, os.path.join(HERE, "mpl_bev.py"), "--batch", dataroot, VERSION, os.path.join(work, "mpl_batch")]
+        + tokens,
+    }
+    bindir = os.path.dirname(os.path.abspath(binary))
+    modules = [os.path.join(bindir, m) for m in
+               ("libspatiallidar_net.so", "libspatiallidar_pcd.so", "libspatiallidar_vtp.so")]
+    modules = [m for m in modules if os.path.exists(m)]
+    preload_env = dict(os.environ, LD_PRELOAD=":".join(modules))
+    if modules:
+        cmds["ours_1_preloaded"] = cmds["ours_1"]
+    env_of = lambda k: preload_env if k == "ours_1_preloaded" else None
+    for k, c in cmds.items():  # warm the page cache
+        run_timed(c, env_of(k))
+    t = {k: [] for k in cmds}
     for _ in range(args.repeats):
-        t_ours.append(run_timed(ours))
-        t_mpl.append(run_timed(mpl))
-    med = lambda xs, k: statistics.median(x[k] for x in xs)
-    print("spatiallidar render : wall %7.1f ms   cpu %7.1f ms" % (1e3 * med(t_ours, 0), 1e3 * med(t_ours, 1)))
-    print("matplotlib (devkit) : wall %7.1f ms   cpu %7.1f ms" % (1e3 * med(t_mpl, 0), 1e3 * med(t_mpl, 1)))
-    print("ratio matplotlib / spatiallidar: wall %.1fx, cpu %.1fx (goal >= 20x)" %
-          (med(t_mpl, 0) / med(t_ours, 0), med(t_mpl, 1) / med(t_ours, 1)))
-    print("images: %s/ours.png %s/mpl.png" % (work, work))
+        for k, c in cmds.items():
+            t[k].append(run_timed(c, env_of(k)))
+    med = {k: (statistics.median(x[0] for x in v), statistics.median(x[1] for x in v)) for k, v in t.items()}
+    K = len(tokens)
+    ms = lambda s: 1e3 * s
+
+    print("\n(a) whole process, one figure      wall ms   cpu ms")
+    print("  spatiallidar render           %8.1f %8.1f" % (ms(med["ours_1"][0]), ms(med["ours_1"][1])))
+    print("  matplotlib (devkit style)     %8.1f %8.1f" % (ms(med["mpl_1"][0]), ms(med["mpl_1"][1])))
+    print("  ratio matplotlib / ours       %7.1fx %7.1fx   (goal >= 20x)" %
+          (med["mpl_1"][0] / med["ours_1"][0], med["mpl_1"][1] / med["ours_1"][1]))
+    if "ours_1_preloaded" in med:
+        print("  render, modules preloaded     %8.1f %8.1f   (%d modules: torch, PCL, VTK mapped as before the split)" %
+              (ms(med["ours_1_preloaded"][0]), ms(med["ours_1_preloaded"][1]), len(modules)))
+
+    print("\n(b) batch of %d figures in one process  wall ms   cpu ms" % K)
+    for name, key in (("spatiallidar render --ids", "ours_k"), ("matplotlib --batch", "mpl_k")):
+        print("  %-26s whole %8.1f %8.1f" % (name, ms(med[key][0]), ms(med[key][1])))
+    per = {k: (med[k + "_k"][0] / K, med[k + "_k"][1] / K) for k in ("ours", "mpl")}
+    marg = {k: ((med[k + "_k"][0] - med[k + "_1"][0]) / (K - 1), (med[k + "_k"][1] - med[k + "_1"][1]) / (K - 1))
+            for k in ("ours", "mpl")} if K > 1 else None
+    print("  per figure (batch / %d)       ours %7.1f %7.1f   matplotlib %7.1f %7.1f   ratio %.1fx wall, %.1fx cpu" %
+          (K, ms(per["ours"][0]), ms(per["ours"][1]), ms(per["mpl"][0]), ms(per["mpl"][1]),
+           per["mpl"][0] / per["ours"][0], per["mpl"][1] / per["ours"][1]))
+    if marg:
+        print("  marginal figure ((batch - single) / %d) ours %7.1f %7.1f   matplotlib %7.1f %7.1f   ratio %.1fx wall, "
+              "%.1fx cpu" % (K - 1, ms(marg["ours"][0]), ms(marg["ours"][1]), ms(marg["mpl"][0]), ms(marg["mpl"][1]),
+                             marg["mpl"][0] / marg["ours"][0], marg["mpl"][1] / marg["ours"][1]))
+    print("\nload average after: %s" % " ".join(loadavg()))
+    print("images: %s/ours.png %s/mpl.png %s/ours_batch/ %s/mpl_batch/" % (work, work, work, work))
 
 
 if __name__ == "__main__":

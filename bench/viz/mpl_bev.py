@@ -3,7 +3,9 @@
 dataroot drawn in BEV the way the nuScenes devkit does it (NuScenesExplorer's
 render_sample_data for a lidar channel): a scatter of the points coloured by height and
 each box as its bottom rectangle plus a heading line, 1024x1024, written to PNG.
-Usage: mpl_bev.py DATAROOT VERSION SAMPLE_TOKEN OUT.png"""
+Usage: mpl_bev.py DATAROOT VERSION SAMPLE_TOKEN OUT.png
+       mpl_bev.py --batch DATAROOT VERSION OUT_DIR SAMPLE_TOKEN...   (one process, one figure
+       per token, <token>.png; the tables are read once, as a devkit session would)"""
 import json
 import os
 import sys
@@ -22,18 +24,26 @@ def quat_to_rot(q):
         [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
 
 
-def main():
-    dataroot, version, token, out = sys.argv[1:5]
-    tab = lambda n: json.load(open(os.path.join(dataroot, version, n + ".json")))
-    sd = next(r for r in tab("sample_data") if r["sample_token"] == token and r["is_key_frame"]
+class Tables:
+    def __init__(self, dataroot, version):
+        tab = lambda n: json.load(open(os.path.join(dataroot, version, n + ".json")))
+        self.dataroot = dataroot
+        self.sample_data = tab("sample_data")
+        self.calibrated_sensor = {r["token"]: r for r in tab("calibrated_sensor")}
+        self.ego_pose = {r["token"]: r for r in tab("ego_pose")}
+        self.annotations = tab("sample_annotation")
+
+
+def render(t, token, out):
+    sd = next(r for r in t.sample_data if r["sample_token"] == token and r["is_key_frame"]
               and "LIDAR_TOP" in r["filename"])
-    cs = next(r for r in tab("calibrated_sensor") if r["token"] == sd["calibrated_sensor_token"])
-    ep = next(r for r in tab("ego_pose") if r["token"] == sd["ego_pose_token"])
-    pts = np.fromfile(os.path.join(dataroot, sd["filename"]), dtype=np.float32).reshape(-1, 5)
+    cs = t.calibrated_sensor[sd["calibrated_sensor_token"]]
+    ep = t.ego_pose[sd["ego_pose_token"]]
+    pts = np.fromfile(os.path.join(t.dataroot, sd["filename"]), dtype=np.float32).reshape(-1, 5)
     # Boxes: global -> ego -> sensor, as Box.translate(-t) / Box.rotate(q.inverse).
     r_ep, r_cs = quat_to_rot(ep["rotation"]), quat_to_rot(cs["rotation"])
     boxes = []
-    for a in tab("sample_annotation"):
+    for a in t.annotations:
         if a["sample_token"] != token:
             continue
         c = np.array(a["translation"]) - ep["translation"]
@@ -62,6 +72,17 @@ def main():
     ax.set_title(sd["filename"])
     fig.savefig(out, dpi=100)
     plt.close(fig)
+
+
+def main():
+    if sys.argv[1] == "--batch":
+        dataroot, version, out_dir = sys.argv[2:5]
+        t = Tables(dataroot, version)
+        for token in sys.argv[5:]:
+            render(t, token, os.path.join(out_dir, token + ".png"))
+    else:
+        dataroot, version, token, out = sys.argv[1:5]
+        render(Tables(dataroot, version), token, out)
 
 
 if __name__ == "__main__":
