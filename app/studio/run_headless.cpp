@@ -6,6 +6,7 @@
 #include "viz/gl_api.h"
 
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 
 #include "app/studio/frame_timer.h"
@@ -27,6 +28,13 @@ void prepare_bench(AppState& s) {
 void step_bench(AppState& s, int frame) {
   // A slow pan keeps every frame a real redraw of a moving view.
   s.view.pan_pixels(frame % 40 < 20 ? 1.0f : -1.0f, 0.0f);
+}
+
+PixelBox repainted_canvas(const AppState& s) {
+  if (!s.renderer || !s.canvas_draw_list || s.live.compare) return {};
+  const viz::PixelRect& r = s.canvas[0].rect;
+  return {static_cast<int>(std::ceil(r.x)) + 1, static_cast<int>(std::ceil(r.y)) + 1,
+          static_cast<int>(std::floor(r.x + r.w)) - 1, static_cast<int>(std::floor(r.y + r.h)) - 1};
 }
 
 int run_headless(AppState& s) {
@@ -62,7 +70,7 @@ int run_headless(AppState& s) {
       draw_frame(s, static_cast<float>(w), static_cast<float>(h));
       ImGui::Render();
       const auto t_ui = clock::now();
-      composer.render(ImGui::GetDrawData(), s.canvas_draw_list, w, h, kClearColour);
+      composer.render(ImGui::GetDrawData(), s.canvas_draw_list, w, h, kClearColour, repainted_canvas(s));
       glFinish();
       if (f >= 5) {
         times.push_back(std::chrono::duration<double, std::milli>(clock::now() - t0).count());

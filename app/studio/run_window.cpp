@@ -89,7 +89,7 @@ int run_window(AppState& s) {
       const auto t_ui = clock::now();
       int fb_w = 0, fb_h = 0;
       glfwGetFramebufferSize(win, &fb_w, &fb_h);
-      composer.render(ImGui::GetDrawData(), s.canvas_draw_list, fb_w, fb_h, kClearColour);
+      composer.render(ImGui::GetDrawData(), s.canvas_draw_list, fb_w, fb_h, kClearColour, repainted_canvas(s));
       if (bench) glFinish();  // count the rasterisation, not just the command submission
       glfwSwapBuffers(win);
       const double ms = std::chrono::duration<double, std::milli>(clock::now() - t0).count();

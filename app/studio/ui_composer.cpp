@@ -83,6 +83,16 @@ void clip_list_to(ImDrawList& l, const PixelBox& r, int fb_h) {
 
 }  // namespace
 
+std::vector<PixelBox> clear_boxes(const PixelBox& r, const PixelBox& repainted) {
+  const PixelBox k = intersect(r, repainted);
+  if (k.empty()) return {r};
+  std::vector<PixelBox> out;
+  for (const PixelBox& b : {PixelBox{r.x0, r.y0, r.x1, k.y0}, PixelBox{r.x0, k.y1, r.x1, r.y1},
+                            PixelBox{r.x0, k.y0, k.x0, k.y1}, PixelBox{k.x1, k.y0, r.x1, k.y1}})
+    if (!b.empty()) out.push_back(b);
+  return out;
+}
+
 UiComposer::~UiComposer() {
   if (!viz::gl_api().loaded) return;
   if (fbo_) glDeleteFramebuffers(1, &fbo_);
@@ -152,7 +162,8 @@ bool UiComposer::snapshot(const ImDrawData* dd, const ImDrawList* canvas, const 
   return canvas_seen;
 }
 
-void UiComposer::render(ImDrawData* dd, const ImDrawList* canvas, int fb_w, int fb_h, const float clear[4]) {
+void UiComposer::render(ImDrawData* dd, const ImDrawList* canvas, int fb_w, int fb_h, const float clear[4],
+                        const PixelBox& repainted) {
   ++stats_.frames;
   GLint target = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
@@ -168,11 +179,14 @@ void UiComposer::render(ImDrawData* dd, const ImDrawList* canvas, int fb_w, int 
   glViewport(0, 0, fb_w, fb_h);
   glClearColor(clear[0], clear[1], clear[2], clear[3]);
   if (partial) {
-    // The canvas region only: cleared as the full frame clears it, then every list that
-    // draws there, in the frame's order, scissored to it.
+    // The canvas region only: cleared as the full frame clears it (less what the canvas'
+    // callback repaints opaquely anyway), then every list that draws there, in the frame's
+    // order, scissored to it.
     glEnable(GL_SCISSOR_TEST);
-    glScissor(r.x0, fb_h - r.y1, r.x1 - r.x0, r.y1 - r.y0);
-    glClear(GL_COLOR_BUFFER_BIT);
+    for (const PixelBox& b : clear_boxes(r, repainted)) {
+      glScissor(b.x0, fb_h - b.y1, b.x1 - b.x0, b.y1 - b.y0);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
     glDisable(GL_SCISSOR_TEST);
     for (ImDrawList* l : touching_) clip_list_to(*l, r, fb_h);
     ImDrawData part = *dd;

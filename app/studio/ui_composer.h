@@ -42,6 +42,9 @@ struct PixelBox {
   bool overlaps(const PixelBox& o) const { return x0 < o.x1 && o.x0 < x1 && y0 < o.y1 && o.y0 < y1; }
 };
 
+// The parts of `r` outside `repainted`: at most four strips (top, bottom, left, right).
+std::vector<PixelBox> clear_boxes(const PixelBox& r, const PixelBox& repainted);
+
 class UiComposer {
  public:
   explicit UiComposer(Redraw mode) : mode_(mode) {}
@@ -52,7 +55,11 @@ class UiComposer {
   // Renders `dd` (ImGui_ImplOpenGL3_RenderDrawData) into the framebuffer bound when called,
   // of fb_w x fb_h pixels, over `clear` (RGBA 0..1). `canvas` is the canvas window's draw
   // list (its region: the union of its clip rectangles); nullptr: a full redraw.
-  void render(ImDrawData* dd, const ImDrawList* canvas, int fb_w, int fb_h, const float clear[4]);
+  // `repainted`: a rectangle that the canvas list's callback clears to an opaque colour
+  // before drawing anything else there (viz::GlRenderer::draw_panel does), so a canvas-only
+  // frame need not clear it first; empty: none.
+  void render(ImDrawData* dd, const ImDrawList* canvas, int fb_w, int fb_h, const float clear[4],
+              const PixelBox& repainted = {});
   // The next frame is drawn in full (e.g. after a texture's content changed under the same id).
   void invalidate() { valid_ = false; }
   Redraw mode() const { return mode_; }

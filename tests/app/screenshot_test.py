@@ -8,8 +8,9 @@ picture: check the diff, then rerun with --update.
 
 Before that, the frame composer (app/studio/ui_composer.h) is checked: the default run must have
 redrawn only the canvas in at least one of its frames, and give exactly the pixels of a run with
-`--redraw full` (the whole UI every frame); the offscreen-copy variant may differ by rounding
-(at most 2 levels in a channel).
+`--redraw full` (the whole UI every frame); so must the last of PAN_FRAMES frames in which the
+view pans (the benchmark's motion, `--bench-frames`), most of them canvas-only. The offscreen-copy
+variant may differ by rounding (at most 2 levels in a channel).
 
 usage: screenshot_test.py --studio BIN --fixture BIN --golden PNG [--update] [--out DIR]"""
 import argparse
@@ -27,6 +28,7 @@ from studio_test_util import Image, make_fixture, write_diff  # noqa: E402
 TOL = 48
 MAX_FRAC = 0.01
 SELECT_TASK = "single_step"
+PAN_FRAMES = 25
 
 
 def main():
@@ -78,6 +80,21 @@ def main():
             print("FAIL: the offscreen composition differs from a full redraw by %d levels" % worst)
             return 1
         print("ok   offscreen composition within %d level(s) of the full redraw" % worst)
+        pan = ["--bench-frames", str(PAN_FRAMES)]
+        panned, log = shot("pan.png", pan)
+        panned_full, _ = shot("pan_full.png", pan + ["--redraw", "full"])
+        if not (panned and panned_full):
+            return 1
+        m = re.search(r"canvas only in (\d+) of (\d+) frames", log)
+        got, ref = Image(panned), Image(panned_full)
+        if not m or int(m.group(1)) < PAN_FRAMES - 5 or got.px == Image(full).px:
+            print("FAIL: the panning run did not move the view or redrew the whole UI (%s)" % (m and m.group(0)))
+            return 1
+        if got.px != ref.px:
+            n = sum(1 for i in range(0, len(got.px), 3) if got.px[i:i + 3] != ref.px[i:i + 3])
+            print("FAIL: after %d panned frames %d pixels differ from a full redraw" % (PAN_FRAMES, n))
+            return 1
+        print("ok   after %d panned frames (%s of %s canvas-only) the pixels equal a full redraw's" % ((PAN_FRAMES,) + m.groups()))
         if a.out:
             os.makedirs(a.out, exist_ok=True)
             shutil.copy(out, os.path.join(a.out, "screenshot_triage.png"))
