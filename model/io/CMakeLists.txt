@@ -30,7 +30,7 @@ set_property(GLOBAL PROPERTY SL_IO_SOURCES ${sl_io_sources})
 # Where module_loader.cpp looks for modules besides next to the program (module_loader.h).
 file(RELATIVE_PATH sl_module_rel ${CMAKE_INSTALL_FULL_BINDIR} ${CMAKE_INSTALL_PREFIX}/${SL_MODULE_INSTALL_DIR})
 set_source_files_properties(module_loader.cpp TARGET_DIRECTORY sl_model PROPERTIES COMPILE_DEFINITIONS
-  "SL_MODULE_BUILD_DIR=\"${SL_MODULE_BUILD_DIR}\";SL_MODULE_REL_INSTALL_DIR=\"${sl_module_rel}\"")
+  "SL_MODULE_BUILD_DIR=\"${SL_MODULE_BUILD_DIR}\";SL_BUILD_ROOT=\"${CMAKE_BINARY_DIR}\";SL_MODULE_REL_INSTALL_DIR=\"${sl_module_rel}\"")
 target_link_libraries(sl_model PRIVATE ${CMAKE_DL_LIBS})
 
 # PCL headers and libraries only in the module.

@@ -29,8 +29,11 @@ std::vector<std::string> module_search_dirs() {
     dirs.push_back(exe.parent_path().string());
     dirs.push_back((exe.parent_path() / SL_MODULE_REL_INSTALL_DIR).lexically_normal().string());
   }
-#ifdef SL_MODULE_BUILD_DIR
-  dirs.push_back(SL_MODULE_BUILD_DIR);
+#if defined(SL_MODULE_BUILD_DIR) && defined(SL_BUILD_ROOT)
+  // Only programs of the build tree (tests elsewhere in it) use the build tree's modules: an
+  // installed program never picks up a module from a build folder.
+  const std::string root = SL_BUILD_ROOT "/";
+  if (!ec && exe.string().compare(0, root.size(), root) == 0) dirs.push_back(SL_MODULE_BUILD_DIR);
 #endif
   return dirs;
 }

@@ -8,7 +8,7 @@
 //   $SL_MODULE_DIR            when set, the only place looked (tests, relocated installs)
 //   <dir of /proc/self/exe>   the build tree: modules sit next to `spatiallidar`
 //   <dir of /proc/self/exe>/<relative path bin -> lib/spatiallidar>   an install
-//   the build tree's module folder, compiled in   (test programs elsewhere in the build)
+//   the build tree's module folder, compiled in   (only for programs inside the build tree)
 #pragma once
 
 #include <string>
