@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <algorithm>
 #include <map>
 #include <sstream>
 
@@ -44,6 +45,24 @@ void score(const QaRecord& r, const Trace& tr, TaskMetrics& m) {
   }
   if (r.target && tr.pred_class && *tr.pred_class == r.target->cls) ++m.class_correct;
   if (tr.answer_text == r.answer) ++m.exact;
+}
+
+// Failure taxonomy of a coordinate answer where PRL ran (the trace has a j*).
+void classify(const QaRecord& r, const Trace& tr, const Scene& sc, TaskMetrics& m) {
+  if (!is_coordinate_task(r.task) || !r.target || tr.j_star < 0) return;
+  const FailureAnalysis fa = classify_failure(r, tr, find_box(sc, r.target->annotation_token));
+  if (fa.loc == LocFailure::not_applicable) return;
+  ++m.failures.total;
+  ++m.failures.by_loc[static_cast<int>(fa.loc)];
+  m.failures.class_miss += fa.class_miss;
+  if (fa.loc == LocFailure::retrieval_miss) m.best_positive_ranks.push_back(fa.best_positive_rank);
+}
+
+double median(std::vector<int> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 double pct(int a, int n) { return n ? 100.0 * a / n : 0.0; }
@@ -92,6 +111,7 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
       sum_q += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tq).count();
       ++rep.queries;
       score(*r, tr, rep.tasks[static_cast<int>(r->task)]);
+      classify(*r, tr, sc, rep.tasks[static_cast<int>(r->task)]);
       if (!opt.traces_path.empty()) traces.push_back(std::move(tr));
       ++done;
     }
@@ -129,6 +149,13 @@ std::string report_to_json(const EvalReport& r) {
       o["acc_2m"] = pct(m.within[2], m.n);
       o["mean_error_m"] = m.with_coordinate ? m.sum_error_m / m.with_coordinate : 0.0;
       o["no_coordinate"] = m.no_coordinate;
+      if (m.failures.total) {
+        auto& f = o["failures"];
+        for (LocFailure k : {LocFailure::none, LocFailure::no_prediction, LocFailure::proposal_miss,
+                             LocFailure::retrieval_miss, LocFailure::refinement_miss})
+          f[loc_failure_name(k)] = m.failures.count(k);
+        f["median_best_positive_rank"] = median(m.best_positive_ranks);
+      }
     }
     if (task == Task::single_step || task == Task::multi_step || task == Task::object_identification)
       o["class_acc"] = pct(m.class_correct, m.n);
@@ -152,6 +179,22 @@ std::string report_tables(const EvalReport& r) {
     std::snprintf(b, sizeof b, "| %s | %d | %.1f | %.1f | %.1f | %.2f |\n", task_name(t), m.n, pct(m.within[0], m.n),
                   pct(m.within[1], m.n), pct(m.within[2], m.n), m.with_coordinate ? m.sum_error_m / m.with_coordinate : 0.0);
     os << b;
+  }
+  bool any_prl = false;
+  for (Task t : {Task::localization, Task::single_step, Task::multi_step})
+    any_prl |= r.tasks[static_cast<int>(t)].failures.total > 0;
+  if (any_prl) {  // where PRL lost the queries that missed by more than 0.5 m
+    os << "\n| task (PRL) | n | within 0.5 m | proposal miss | retrieval miss (median alpha rank of best P+) | "
+          "refinement miss |\n|---|---|---|---|---|---|\n";
+    for (Task t : {Task::localization, Task::single_step, Task::multi_step}) {
+      const auto& m = r.tasks[static_cast<int>(t)];
+      const auto& f = m.failures;
+      std::snprintf(b, sizeof b, "| %s | %d | %.1f %% | %.1f %% | %.1f %% (%.0f) | %.1f %% |\n", task_name(t), f.total,
+                    pct(f.count(LocFailure::none), f.total), pct(f.count(LocFailure::proposal_miss), f.total),
+                    pct(f.count(LocFailure::retrieval_miss), f.total), median(m.best_positive_ranks),
+                    pct(f.count(LocFailure::refinement_miss), f.total));
+      os << b;
+    }
   }
   os << "\n| exact match | n | acc (%) |\n|---|---|---|\n";
   auto row = [&](const char* name, int n, int a) {

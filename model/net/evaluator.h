@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "model/analysis/failure_taxonomy.h"
 #include "model/net/inference.h"
 #include "model/qa_record.h"
 #include "model/scene.h"
@@ -22,6 +23,9 @@ struct TaskMetrics {
   int exact = 0;                // answer text == record answer (maneuver)
   double sum_error_m = 0;       // over answers with a coordinate
   int with_coordinate = 0;
+  // PRL variants, coordinate tasks: where each query was lost (model/analysis/failure_taxonomy.h).
+  FailureCounts failures;
+  std::vector<int> best_positive_ranks;  // alpha rank of the best P+ proposal on retrieval misses
 };
 
 struct EvalOptions {

@@ -61,6 +61,19 @@ TEST(TrainTiny, LossFallsAndTrainAccuracyBeatsChance) {
       EXPECT_TRUE(t.pred_xy.has_value());
     }
   EXPECT_GE(prl_ran, loc.n);
+  // Every coordinate answer where PRL ran falls in exactly one taxonomy bucket, and the
+  // hits counted there are the acc@0.5 m hits.
+  for (auto task : {model::Task::localization, model::Task::single_step, model::Task::multi_step}) {
+    const auto& m = rep.tasks[static_cast<int>(task)];
+    const auto& f = m.failures;
+    EXPECT_EQ(f.total, m.n) << model::task_name(task);
+    int sum = 0;
+    for (int k = 0; k < model::kNumLocFailures; ++k) sum += f.by_loc[k];
+    EXPECT_EQ(sum, f.total);
+    EXPECT_EQ(f.count(model::LocFailure::none), m.within[0]) << model::task_name(task);
+    EXPECT_EQ(m.best_positive_ranks.size(), static_cast<size_t>(f.count(model::LocFailure::retrieval_miss)));
+  }
+  EXPECT_NE(model::report_tables(rep).find("retrieval miss"), std::string::npos);
 
   // Resume: continuing a finished run does no further steps and keeps the step count.
   model::TrainOptions again = opt;
