@@ -1,16 +1,20 @@
 #!/usr/bin/env python3
-"""Keeps every val record and the records of 480 of the train keyframes (every 2nd train
-sample token in sorted order): the training subset the shipped model used, sized to what
-the 2 shared cores could encode and train on in the time available (docs/model.md).
-usage: subset_qa.py qa.jsonl qa_subset.jsonl"""
+"""Training subset for the ablation: the train records of every k-th train keyframe (sorted
+sample tokens) so that N keyframes remain, plus every val record of a second QA file (the
+evaluation file with SPEC-QA's default caps).
+usage: subset_qa.py TRAIN_QA.jsonl EVAL_QA.jsonl N OUT.jsonl"""
 import json
 import sys
 
-recs = [json.loads(l) for l in open(sys.argv[1])]
-train_tokens = sorted({r["sample_token"] for r in recs if r["split"] == "train"})
-step = len(train_tokens) // 480 if len(train_tokens) >= 480 else 1
-keep = set(train_tokens[::step][:480])
-with open(sys.argv[2], "w") as f:
-    for r in recs:
-        if r["split"] == "val" or r["sample_token"] in keep:
+train_path, eval_path, n, out_path = sys.argv[1], sys.argv[2], int(sys.argv[3]), sys.argv[4]
+train = [json.loads(l) for l in open(train_path)]
+tokens = sorted({r["sample_token"] for r in train if r["split"] == "train"})
+step = max(1, len(tokens) // n)
+keep = set(tokens[::step][:n])
+with open(out_path, "w") as f:
+    for r in train:
+        if r["split"] == "train" and r["sample_token"] in keep:
             f.write(json.dumps(r) + "\n")
+    for line in open(eval_path):
+        if json.loads(line)["split"] == "val":
+            f.write(line if line.endswith("\n") else line + "\n")

@@ -6,21 +6,27 @@
 # they give (measured: ~10x slower steps without it while 6 compiles ran).
 set -eu
 BIN=${1:-build/app/cli/spatiallidar}
-WORK=${2:-/tmp/netrun}
+WORK=${2:-/tmp/slrun}
 CFG=assets/model/config.json
 export OMP_WAIT_POLICY=PASSIVE
 mkdir -p "$WORK"
-"$BIN" sim --out "$WORK/sim" --scenes 200 --frames 8 --seed 7 --val-fraction 0.2 --quiet
-"$BIN" qa --dataroot "$WORK/sim" --out "$WORK/qa.jsonl" --seed 7 --stats "$WORK/qa_stats.md"
-# Stopped by its time budget after 52 steps in the shipped run.
+cp "$CFG" "$WORK/config.json"
+# 500 scenes x 8 keyframes: 3600 train keyframes (450 scenes), 400 val keyframes (50 scenes).
+"$BIN" sim --out "$WORK/sim" --scenes 500 --frames 8 --seed 11 --val-fraction 0.1 --quiet
+# Evaluation QA: SPEC-QA's default caps per keyframe.
+"$BIN" qa --dataroot "$WORK/sim" --out "$WORK/qa.jsonl" --seed 11 --jobs 2 --stats "$WORK/qa_stats.md"
+# Training QA: the same rules with higher caps, so every encoded scan carries ~15 questions
+# (the prefix is shared, so more questions per scan are nearly free). Only its train split is used.
+"$BIN" qa --dataroot "$WORK/sim" --out "$WORK/qa_dense.jsonl" --seed 11 --jobs 2 --localization 3 \
+  --object-identification 2 --object-identification-prob 1.0 --single-step 4 --multi-step 4 --maneuver 3 \
+  --stats "$WORK/qa_dense_stats.md"
 "$BIN" pretrain-encoder --dataroot "$WORK/sim" --config "$CFG" --out "$WORK/encoder.ckpt" --epochs 1 \
-  --max-steps 400 --lr 2e-3 --time-budget 600 --threads 2 --log "$WORK/pretrain.log"
-"$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --variant prl_keype --config "$CFG" \
+  --max-steps 2560 --lr 2e-3 --threads 2 --log "$WORK/pretrain.log"
+"$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa_dense.jsonl" --variant prl_keype --config "$CFG" \
   --encoder "$WORK/encoder.ckpt" --out "$WORK/prl_keype.ckpt" --export "$WORK/spatiallidar_lm.ckpt" \
-  --epochs 3 --threads 2 --save-every 40 --log-every 10 --time-budget 1800 --log "$WORK/train.log"
+  --epochs 6 --threads 2 --save-every 300 --log-every 20 --time-budget 5400 --log "$WORK/train.log"
 "$BIN" eval --checkpoint "$WORK/spatiallidar_lm.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --split val \
   --out "$WORK/eval_val.json" --md "$WORK/eval_val.md" --traces "$WORK/traces_val.jsonl"
-# The ablation (same encoder, 480-keyframe subset, 100 steps per variant):
-python3 assets/model/subset_qa.py "$WORK/qa.jsonl" "$WORK/qa_subset.jsonl"
-cp "$CFG" "$WORK/config.json"
-assets/model/ablation.sh "$BIN" "$WORK"
+# The ablation: the same encoder, 1200 train keyframes, 500 steps per variant.
+python3 assets/model/subset_qa.py "$WORK/qa_dense.jsonl" "$WORK/qa.jsonl" 1200 "$WORK/qa_ablation.jsonl"
+assets/model/ablation.sh "$BIN" "$WORK" 500
