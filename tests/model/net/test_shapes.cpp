@@ -88,7 +88,9 @@ TEST(Shapes, LossIsFiniteForEveryVariant) {
     for (auto& e : ex) qs.push_back(&e);
     auto l = scan_loss(m, st, qs, tok.pad_id());
     EXPECT_TRUE(std::isfinite(l.total.item<double>())) << model::variant_name(v);
-    if (v != model::Variant::language_ce) EXPECT_GT(l.grounded, 0);  // language_ce: bins, no h_loc
+    if (v != model::Variant::language_ce) {  // language_ce: bins, no h_loc
+      EXPECT_GT(l.grounded, 0);
+    }
     l.total.backward();
   }
 }
