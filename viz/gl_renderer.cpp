@@ -193,8 +193,8 @@ struct GlRenderer::Impl {
     glScissor(GLint(r.x), GLint(fb_h - (r.y + r.h)), GLsizei(r.w), GLsizei(r.h));
   }
 
-  void draw_list(const ImDrawList& dl) {
-    if (dl.VtxBuffer.Size == 0) return;
+  // The draw-list program with the font atlas bound, its vertex array and vertex buffer.
+  void use_list_program() {
     glUseProgram(list_prog);
     glUniform2f(u_fb, float(fb_w), float(fb_h));
     glUniform1i(u_atlas, 0);
@@ -202,6 +202,11 @@ struct GlRenderer::Impl {
     glBindTexture(GL_TEXTURE_2D, atlas_tex);
     glBindVertexArray(list_vao);
     glBindBuffer(GL_ARRAY_BUFFER, list_vbo);
+  }
+
+  void draw_list(const ImDrawList& dl) {
+    if (dl.VtxBuffer.Size == 0) return;
+    use_list_program();
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(dl.VtxBuffer.Size) * sizeof(ImDrawVert), dl.VtxBuffer.Data, GL_STREAM_DRAW);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, list_ibo);
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(dl.IdxBuffer.Size) * sizeof(ImDrawIdx), dl.IdxBuffer.Data,
@@ -243,13 +248,7 @@ struct GlRenderer::Impl {
   }
 
   void bind_program(const PanelLayout& L) {
-    glUseProgram(list_prog);
-    glUniform2f(u_fb, float(fb_w), float(fb_h));
-    glUniform1i(u_atlas, 0);
-    glActiveTexture(GL_TEXTURE0);
-    glBindTexture(GL_TEXTURE_2D, atlas_tex);
-    glBindVertexArray(list_vao);
-    glBindBuffer(GL_ARRAY_BUFFER, list_vbo);
+    use_list_program();
     scissor(L.plot);
   }
 
