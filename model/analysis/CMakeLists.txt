@@ -4,6 +4,7 @@ target_sources(sl_model PRIVATE
   label_status.cpp
   query_metrics.cpp
   failure_taxonomy.cpp
+  prl_ceiling.cpp
   error_histogram.cpp
   triage_table.cpp
   triage_summary.cpp)

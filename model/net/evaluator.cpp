@@ -25,6 +25,8 @@ double peak_rss_mb() {
 
 namespace {
 
+constexpr double kThresholds[3] = {0.5, 1.0, 2.0};  // m, SPEC-MODEL section 5
+
 bool is_coordinate_task(Task t) {
   return t == Task::localization || t == Task::single_step || t == Task::multi_step;
 }
@@ -37,8 +39,7 @@ void score(const QaRecord& r, const Trace& tr, TaskMetrics& m) {
       const double e = std::sqrt(dx * dx + dy * dy);
       m.sum_error_m += e;
       ++m.with_coordinate;
-      const double thr[3] = {0.5, 1.0, 2.0};
-      for (int k = 0; k < 3; ++k) m.within[k] += e <= thr[k];
+      for (int k = 0; k < 3; ++k) m.within[k] += e <= kThresholds[k];
     } else {
       ++m.no_coordinate;
     }
@@ -48,7 +49,7 @@ void score(const QaRecord& r, const Trace& tr, TaskMetrics& m) {
 }
 
 // Failure taxonomy of a coordinate answer where PRL ran (the trace has a j*).
-void classify(const QaRecord& r, const Trace& tr, const Scene& sc, TaskMetrics& m) {
+void classify(const QaRecord& r, const Trace& tr, const Scene& sc, double r_agg, TaskMetrics& m) {
   if (!is_coordinate_task(r.task) || !r.target || tr.j_star < 0) return;
   const FailureAnalysis fa = classify_failure(r, tr, find_box(sc, r.target->annotation_token));
   if (fa.loc == LocFailure::not_applicable) return;
@@ -56,6 +57,14 @@ void classify(const QaRecord& r, const Trace& tr, const Scene& sc, TaskMetrics& 
   ++m.failures.by_loc[static_cast<int>(fa.loc)];
   m.failures.class_miss += fa.class_miss;
   if (fa.loc == LocFailure::retrieval_miss) m.best_positive_ranks.push_back(fa.best_positive_rank);
+  const PrlCeiling c = prl_ceiling(tr, r.target->xy, r_agg);
+  const double err = tr.pred_xy ? std::hypot((*tr.pred_xy)[0] - r.target->xy[0], (*tr.pred_xy)[1] - r.target->xy[1])
+                                : kNoHull;
+  for (int k = 0; k < 3; ++k) {
+    m.prl_within[k] += err <= kThresholds[k];
+    m.ceiling_given_j_star[k] += c.given_j_star <= kThresholds[k];
+    m.ceiling_best_proposal[k] += c.best_proposal <= kThresholds[k];
+  }
 }
 
 double median(std::vector<int> v) {
@@ -111,7 +120,7 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
       sum_q += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tq).count();
       ++rep.queries;
       score(*r, tr, rep.tasks[static_cast<int>(r->task)]);
-      classify(*r, tr, sc, rep.tasks[static_cast<int>(r->task)]);
+      classify(*r, tr, sc, session.config().r_agg, rep.tasks[static_cast<int>(r->task)]);
       if (!opt.traces_path.empty()) traces.push_back(std::move(tr));
       ++done;
     }
@@ -155,6 +164,11 @@ std::string report_to_json(const EvalReport& r) {
                              LocFailure::retrieval_miss, LocFailure::refinement_miss})
           f[loc_failure_name(k)] = m.failures.count(k);
         f["median_best_positive_rank"] = median(m.best_positive_ranks);
+        auto& c = o["prl_ceiling"];
+        for (int k = 0; k < 3; ++k) {
+          c["given_j_star"].push_back(pct(m.ceiling_given_j_star[k], m.failures.total));
+          c["best_proposal"].push_back(pct(m.ceiling_best_proposal[k], m.failures.total));
+        }
       }
     }
     if (task == Task::single_step || task == Task::multi_step || task == Task::object_identification)
@@ -194,6 +208,19 @@ std::string report_tables(const EvalReport& r) {
                     pct(f.count(LocFailure::retrieval_miss), f.total), median(m.best_positive_ranks),
                     pct(f.count(LocFailure::refinement_miss), f.total));
       os << b;
+    }
+    os << "\n| PRL ceiling: within 0.5 / 1 / 2 m at best | n | model | best beta, this j* | best proposal and beta |"
+          "\n|---|---|---|---|---|\n";
+    for (Task t : {Task::localization, Task::single_step, Task::multi_step}) {
+      const auto& m = r.tasks[static_cast<int>(t)];
+      const int n = m.failures.total;
+      auto three = [&](const std::array<int, 3>& a) {
+        char c[64];
+        std::snprintf(c, sizeof c, "%.1f / %.1f / %.1f", pct(a[0], n), pct(a[1], n), pct(a[2], n));
+        return std::string(c);
+      };
+      os << "| " << task_name(t) << " | " << n << " | " << three(m.prl_within) << " | " << three(m.ceiling_given_j_star)
+         << " | " << three(m.ceiling_best_proposal) << " |\n";
     }
   }
   os << "\n| exact match | n | acc (%) |\n|---|---|---|\n";

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/analysis/failure_taxonomy.h"
+#include "model/analysis/prl_ceiling.h"
 #include "model/net/inference.h"
 #include "model/qa_record.h"
 #include "model/scene.h"
@@ -26,6 +27,11 @@ struct TaskMetrics {
   // PRL variants, coordinate tasks: where each query was lost (model/analysis/failure_taxonomy.h).
   FailureCounts failures;
   std::vector<int> best_positive_ranks;  // alpha rank of the best P+ proposal on retrieval misses
+  // PRL ceiling (model/analysis/prl_ceiling.h), over the same queries as `failures`: how many
+  // could be within 0.5 / 1 / 2 m with the best beta for this j*, and with the best proposal.
+  std::array<int, 3> prl_within{};  // the model's own hits over these queries
+  std::array<int, 3> ceiling_given_j_star{};
+  std::array<int, 3> ceiling_best_proposal{};
 };
 
 struct EvalOptions {

@@ -2,7 +2,9 @@
 // falls and accuracy on its training scenes beats chance. Also checks traces and resuming.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <map>
 
 #include "model/net/evaluator.h"
 #include "model/net/inference.h"
@@ -61,6 +63,21 @@ TEST(TrainTiny, LossFallsAndTrainAccuracyBeatsChance) {
       EXPECT_TRUE(t.pred_xy.has_value());
     }
   EXPECT_GE(prl_ran, loc.n);
+  // p^ is a convex combination of the N_ref token centres, so its error is never below the
+  // hull distance (the ceiling given j*), and the best proposal's ceiling is at most that.
+  std::map<std::string, const model::QaRecord*> by_id;
+  for (const auto& r : set.records) by_id[r.id] = &r;
+  int checked = 0;
+  for (const auto& t : traces) {
+    const model::QaRecord* r = by_id.at(t.qa_id);
+    if (t.j_star < 0 || t.fallback || !t.pred_xy || !r->target) continue;
+    const auto c = model::prl_ceiling(t, r->target->xy, cfg.r_agg);
+    const double err = std::hypot((*t.pred_xy)[0] - r->target->xy[0], (*t.pred_xy)[1] - r->target->xy[1]);
+    EXPECT_GE(err, c.given_j_star - 1e-3) << t.qa_id;
+    EXPECT_LE(c.best_proposal, c.given_j_star + 1e-3) << t.qa_id;
+    ++checked;
+  }
+  EXPECT_GT(checked, loc.n / 2);
   // Every coordinate answer where PRL ran falls in exactly one taxonomy bucket, and the
   // hits counted there are the acc@0.5 m hits.
   for (auto task : {model::Task::localization, model::Task::single_step, model::Task::multi_step}) {
@@ -72,8 +89,13 @@ TEST(TrainTiny, LossFallsAndTrainAccuracyBeatsChance) {
     EXPECT_EQ(sum, f.total);
     EXPECT_EQ(f.count(model::LocFailure::none), m.within[0]) << model::task_name(task);
     EXPECT_EQ(m.best_positive_ranks.size(), static_cast<size_t>(f.count(model::LocFailure::retrieval_miss)));
+    for (int k = 0; k < 3; ++k) {
+      EXPECT_LE(m.ceiling_given_j_star[k], m.ceiling_best_proposal[k]) << model::task_name(task);
+      EXPECT_EQ(m.prl_within[k], m.within[k]) << model::task_name(task);
+    }
   }
   EXPECT_NE(model::report_tables(rep).find("retrieval miss"), std::string::npos);
+  EXPECT_NE(model::report_tables(rep).find("PRL ceiling"), std::string::npos);
 
   // Resume: continuing a finished run does no further steps and keeps the step count.
   model::TrainOptions again = opt;
