@@ -7,6 +7,8 @@
 #include "app/studio/annotation_bridge.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio_actions.h"
+#include "model/analysis/prl_ceiling.h"
+#include "model/net/config.h"
 
 namespace app {
 
@@ -65,8 +67,15 @@ void draw_record_summary(AppState& s, bool with_trace) {
     ImGui::Text("failure: %s%s", model::loc_failure_name(f.loc), f.class_miss ? " + class miss" : "");
     if (f.loc == model::LocFailure::retrieval_miss)
       ImGui::Text("best positive proposal j=%d has alpha rank %d", f.best_positive, f.best_positive_rank);
-    if (f.loc != model::LocFailure::not_applicable)
+    if (f.loc != model::LocFailure::not_applicable) {
       ImGui::Text("|P+| = %d (%s)", f.num_positive, f.box_known ? "target box + 0.5 m" : "2 m radius, no box");
+      // How near any beta could bring p^: tells a face-only view (geometry) from a model error.
+      const auto c = model::prl_ceiling(*t, r->target->xy, model::NetConfig{}.r_agg);
+      if (c.given_j_star != model::kNoHull)
+        ImGui::Text("ceiling: best beta for this j* is %.2f m off", c.given_j_star);
+      if (c.best_proposal_j >= 0)
+        ImGui::Text("ceiling: best proposal j=%d, best beta: %.2f m off", c.best_proposal_j, c.best_proposal);
+    }
   }
 }
 
