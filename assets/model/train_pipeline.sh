@@ -11,8 +11,8 @@ CFG=assets/model/config.json
 export OMP_WAIT_POLICY=PASSIVE
 mkdir -p "$WORK"
 cp "$CFG" "$WORK/config.json"
-# 500 scenes x 8 keyframes: 3600 train keyframes (450 scenes), 400 val keyframes (50 scenes).
-"$BIN" sim --out "$WORK/sim" --scenes 500 --frames 8 --seed 11 --val-fraction 0.1 --quiet
+# 1000 scenes x 8 keyframes: 7600 train keyframes (950 scenes), 400 val keyframes (50 scenes).
+"$BIN" sim --out "$WORK/sim" --scenes 1000 --frames 8 --seed 11 --val-fraction 0.05 --quiet
 # Evaluation QA: SPEC-QA's default caps per keyframe.
 "$BIN" qa --dataroot "$WORK/sim" --out "$WORK/qa.jsonl" --seed 11 --jobs 2 --stats "$WORK/qa_stats.md"
 # Training QA: the same rules with higher caps, so every encoded scan carries ~15 questions
@@ -22,11 +22,11 @@ cp "$CFG" "$WORK/config.json"
   --stats "$WORK/qa_dense_stats.md"
 "$BIN" pretrain-encoder --dataroot "$WORK/sim" --config "$CFG" --out "$WORK/encoder.ckpt" --epochs 1 \
   --max-steps 2560 --lr 2e-3 --threads 2 --log "$WORK/pretrain.log"
+# 7 epochs of 1900 steps; --time-budget is only a safety stop (it was not reached).
 "$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa_dense.jsonl" --variant prl_keype --config "$CFG" \
   --encoder "$WORK/encoder.ckpt" --out "$WORK/prl_keype.ckpt" --export "$WORK/spatiallidar_lm.ckpt" \
-  --epochs 6 --threads 2 --save-every 300 --log-every 20 --time-budget 5400 --log "$WORK/train.log"
+  --epochs 7 --threads 2 --save-every 500 --log-every 20 --time-budget 6600 --log "$WORK/train.log"
 "$BIN" eval --checkpoint "$WORK/spatiallidar_lm.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --split val \
   --out "$WORK/eval_val.json" --md "$WORK/eval_val.md" --traces "$WORK/traces_val.jsonl"
-# The ablation: the same encoder, 1200 train keyframes, 500 steps per variant.
-python3 assets/model/subset_qa.py "$WORK/qa_dense.jsonl" "$WORK/qa.jsonl" 1200 "$WORK/qa_ablation.jsonl"
-assets/model/ablation.sh "$BIN" "$WORK" 500
+# The PRL ceiling with raw points instead of tokens (needs numpy).
+python3 assets/model/raw_point_ceiling.py "$WORK/sim" "$WORK/qa.jsonl" > "$WORK/raw_point_ceiling.md"
