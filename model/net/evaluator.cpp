@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/analysis/query_metrics.h"
 #include "model/dataset.h"
 
 namespace model {
@@ -25,21 +26,13 @@ double peak_rss_mb() {
 
 namespace {
 
-constexpr double kThresholds[3] = {0.5, 1.0, 2.0};  // m, SPEC-MODEL section 5
-
-bool is_coordinate_task(Task t) {
-  return t == Task::localization || t == Task::single_step || t == Task::multi_step;
-}
-
-void score(const QaRecord& r, const Trace& tr, TaskMetrics& m) {
+void score(const QaRecord& r, const Trace& tr, const QueryMetrics& q, TaskMetrics& m) {
   ++m.n;
   if (is_coordinate_task(r.task)) {
-    if (tr.pred_xy && r.target) {
-      const double dx = (*tr.pred_xy)[0] - r.target->xy[0], dy = (*tr.pred_xy)[1] - r.target->xy[1];
-      const double e = std::sqrt(dx * dx + dy * dy);
-      m.sum_error_m += e;
+    if (q.error_m) {
+      m.sum_error_m += *q.error_m;
       ++m.with_coordinate;
-      for (int k = 0; k < 3; ++k) m.within[k] += e <= kThresholds[k];
+      for (int k = 0; k < 3; ++k) m.within[k] += q.hit[k];
     } else {
       ++m.no_coordinate;
     }
@@ -49,7 +42,8 @@ void score(const QaRecord& r, const Trace& tr, TaskMetrics& m) {
 }
 
 // Failure taxonomy of a coordinate answer where PRL ran (the trace has a j*).
-void classify(const QaRecord& r, const Trace& tr, const Scene& sc, double r_agg, TaskMetrics& m) {
+void classify(const QaRecord& r, const Trace& tr, const QueryMetrics& q, const Scene& sc, double r_agg,
+              TaskMetrics& m) {
   if (!is_coordinate_task(r.task) || !r.target || tr.j_star < 0) return;
   const FailureAnalysis fa = classify_failure(r, tr, find_box(sc, r.target->annotation_token));
   if (fa.loc == LocFailure::not_applicable) return;
@@ -58,12 +52,10 @@ void classify(const QaRecord& r, const Trace& tr, const Scene& sc, double r_agg,
   m.failures.class_miss += fa.class_miss;
   if (fa.loc == LocFailure::retrieval_miss) m.best_positive_ranks.push_back(fa.best_positive_rank);
   const PrlCeiling c = prl_ceiling(tr, r.target->xy, r_agg);
-  const double err = tr.pred_xy ? std::hypot((*tr.pred_xy)[0] - r.target->xy[0], (*tr.pred_xy)[1] - r.target->xy[1])
-                                : kNoHull;
   for (int k = 0; k < 3; ++k) {
-    m.prl_within[k] += err <= kThresholds[k];
-    m.ceiling_given_j_star[k] += c.given_j_star <= kThresholds[k];
-    m.ceiling_best_proposal[k] += c.best_proposal <= kThresholds[k];
+    m.prl_within[k] += q.hit[k];
+    m.ceiling_given_j_star[k] += c.given_j_star <= kHitRadii[k];
+    m.ceiling_best_proposal[k] += c.best_proposal <= kHitRadii[k];
   }
 }
 
@@ -119,8 +111,10 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
       }
       sum_q += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tq).count();
       ++rep.queries;
-      score(*r, tr, rep.tasks[static_cast<int>(r->task)]);
-      classify(*r, tr, sc, session.config().r_agg, rep.tasks[static_cast<int>(r->task)]);
+      const QueryMetrics q = compute_query_metrics(*r, &tr);
+      TaskMetrics& m = rep.tasks[static_cast<int>(r->task)];
+      score(*r, tr, q, m);
+      classify(*r, tr, q, sc, session.config().r_agg, m);
       if (!opt.traces_path.empty()) traces.push_back(std::move(tr));
       ++done;
     }
