@@ -43,7 +43,9 @@ const char* kUsage =
     "  --single-step N                 valid pairs drawn (1)\n"
     "  --multi-step N                  valid chains drawn (1)\n"
     "  --maneuver N                    maneuvers drawn, at most 3 (1)\n"
-    "  --no-balance                    keep every maneuver record (breaks SPEC-QA balance)\n";
+    "  --no-balance                    keep every maneuver record (breaks SPEC-QA balance)\n"
+    "  --all-items                     every valid item of every task (dense training QA; the\n"
+    "                                  maneuver balance still applies unless --no-balance)\n";
 
 // "[#####.....] 120/500 keyframes  812/s  ETA 0:03" on stderr, redrawn in place.
 class ProgressBar {
@@ -92,14 +94,14 @@ void require_dir_of(const std::string& file, const char* flag) {
 }  // namespace
 
 int cmd_qa(int argc, char** argv) {
-  Args args(argc, argv, kUsage, {"no-balance"});
+  Args args(argc, argv, kUsage, {"no-balance", "all-items"});
   if (args.help()) {
     std::printf("%s", kUsage);
     return 0;
   }
   args.reject_unknown({"dataroot", "version", "format", "out", "seed", "jobs", "shard", "stats", "localization",
                        "object-identification", "object-identification-prob", "single-step", "multi-step",
-                       "maneuver", "no-balance"});
+                       "maneuver", "no-balance", "all-items"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
 
   model::LoadOptions load;
@@ -134,6 +136,13 @@ int cmd_qa(int argc, char** argv) {
   qa.multi_step = cap(args, "multi-step", qa.multi_step, 100000);
   qa.maneuver = cap(args, "maneuver", qa.maneuver, model::kNumManeuvers);
   qa.balance_maneuvers = !args.has("no-balance");
+  if (args.has("all-items")) {  // every valid item: the caps at their largest
+    qa.localization = model::kNumClasses;
+    qa.object_identification = 1000;
+    qa.object_identification_prob = 1.0;
+    qa.single_step = qa.multi_step = 100000;
+    qa.maneuver = model::kNumManeuvers;
+  }
   const std::string stats_md = args.get("stats", "");
   require_dir_of(out, "out");
   if (!stats_md.empty()) require_dir_of(stats_md, "stats");

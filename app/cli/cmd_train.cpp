@@ -1,4 +1,5 @@
 // `spatiallidar train`: trains SpatialLiDAR-LM on a dataroot and its QA records.
+#include <csignal>
 #include <cstdio>
 
 #include "app/cli/args.h"
@@ -9,23 +10,34 @@
 
 namespace app {
 
+namespace {
+
+// A signal handler can only set a flag of static storage; the loop polls it after each step.
+volatile std::sig_atomic_t g_stop_signal = 0;
+void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+}  // namespace
+
 int cmd_train(int argc, char** argv) {
   Args a(argc, argv,
          "usage: spatiallidar train --dataroot D --qa qa.jsonl --out model.ckpt\n"
          "         [--variant language_ce|smooth_l1|prl|prl_keype] [--config default|tiny|cfg.json] [--tiny]\n"
          "         [--encoder encoder.ckpt] [--resume ckpt] [--split train|all] [--epochs N] [--max-steps N]\n"
          "         [--time-budget SECONDS] [--threads 2] [--save-every 100] [--log train.log] [--seed S]\n"
-         "         [--export weights.ckpt] [--version V] [--format nuscenes|kitti]\n"
+         "         [--export weights.ckpt] [--version V] [--format nuscenes|kitti] [--allow-other-build]\n"
          "Questions are grouped by scan so the point-token prefix is computed once per scan; with the\n"
          "default config the encoder is frozen (pretrain it first with `spatiallidar pretrain-encoder`)\n"
          "and its point tokens are cached. Progress (loss, rate, ETA) goes to stdout and the log file\n"
          "(default <out>.log); a checkpoint is saved every --save-every steps and at the end, and\n"
-         "--resume continues from one.\n",
-         {"tiny", "quiet"});
+         "--resume continues from one exactly: the same schedule (--epochs / --max-steps give the\n"
+         "total, not the remainder), optimiser state, data order and progress log. A resume on other\n"
+         "data, or under another build, is refused (--allow-other-build overrides the latter).\n"
+         "SIGINT / SIGTERM finish the current step, save the checkpoint and exit with status 130.\n",
+         {"tiny", "quiet", "allow-other-build"});
   if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
   a.reject_unknown({"dataroot", "qa", "out", "variant", "config", "tiny", "encoder", "resume", "split", "epochs",
                     "max-steps", "time-budget", "threads", "save-every", "log", "seed", "version", "format", "quiet",
-                    "log-every", "export"});
+                    "log-every", "export", "allow-other-build"});
   model::NetConfig cfg = model::load_config(a.has("tiny") ? "tiny" : a.get("config", "default"));
   if (auto v = a.maybe("variant")) {
     auto var = model::variant_from_name(*v);
@@ -47,6 +59,10 @@ int cmd_train(int argc, char** argv) {
   opt.max_steps = a.get_int("max-steps", 0);
   opt.time_budget_s = a.get_double("time-budget", 0);
   opt.quiet = a.has("quiet");
+  opt.allow_other_build = a.has("allow-other-build");
+  opt.stop_requested = [] { return g_stop_signal != 0; };
+  std::signal(SIGINT, on_stop_signal);
+  std::signal(SIGTERM, on_stop_signal);
 
   const model::LoadOptions lo = dataset_options(a);
   model::TrainData data;
@@ -57,6 +73,11 @@ int cmd_train(int argc, char** argv) {
   std::printf("trained %lld/%lld steps on %d questions (%d scans) in %.1f s -> %s\n",
               static_cast<long long>(sum.steps), static_cast<long long>(sum.total_steps), sum.questions, sum.scans,
               sum.seconds, opt.out.c_str());
+  if (g_stop_signal) {
+    std::fprintf(stderr, "spatiallidar train: interrupted at step %lld; continue with --resume %s\n",
+                 static_cast<long long>(sum.steps), opt.out.c_str());
+    return 130;
+  }
   return 0;
 }
 

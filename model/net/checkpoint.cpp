@@ -50,7 +50,12 @@ void save_checkpoint(const std::string& path, const Checkpoint& ck) {
   h["variant"] = variant_name(ck.config.variant);
   h["config"] = nlohmann::json::parse(config_to_json(ck.config));
   h["vocabulary"] = ck.vocabulary;
-  h["state"] = {{"step", ck.state.step}, {"total_steps", ck.state.total_steps}, {"last_loss", ck.state.last_loss}};
+  h["state"] = {{"step", ck.state.step},
+                {"total_steps", ck.state.total_steps},
+                {"last_loss", ck.state.last_loss},
+                {"data_digest", ck.state.data_digest},
+                {"build_commit", ck.state.build_commit},
+                {"log_window", ck.state.log_window}};
   auto& table = h["tensors"] = nlohmann::json::array();
   std::string body;
   for (const auto& [name, t0] : ck.tensors) {
@@ -121,6 +126,10 @@ Checkpoint read_checkpoint(const std::string& path) {
     ck.state.step = h.at("state").at("step").get<int64_t>();
     ck.state.total_steps = h.at("state").at("total_steps").get<int64_t>();
     ck.state.last_loss = h.at("state").at("last_loss").get<double>();
+    const auto& st = h.at("state");  // the resume fields are absent in checkpoints of older builds
+    if (st.contains("data_digest")) ck.state.data_digest = st.at("data_digest").get<std::string>();
+    if (st.contains("build_commit")) ck.state.build_commit = st.at("build_commit").get<std::string>();
+    if (st.contains("log_window")) ck.state.log_window = st.at("log_window").get<std::vector<double>>();
     size_t off = 0;
     for (const auto& e : h.at("tensors")) {
       auto shape = e.at("shape").get<std::vector<int64_t>>();

@@ -13,9 +13,14 @@
 
 namespace model::net {
 
+// What an exact resume needs besides the weights and the optimiser: where the schedule is,
+// what it was trained on and with which build, and the progress log's open averaging window.
 struct TrainState {
   int64_t step = 0, total_steps = 0;
   double last_loss = 0;
+  std::string data_digest;            // training_data_digest() of the run ("" in older files)
+  std::string build_commit;           // build_commit() of the program that wrote it
+  std::vector<double> log_window;     // (sum, count) pairs of the log's running means
 };
 
 struct Checkpoint {

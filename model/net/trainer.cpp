@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -11,10 +12,12 @@
 #include <sstream>
 
 #include "model/dataset.h"
+#include "model/net/build_info.h"
 #include "model/net/checkpoint.h"
 #include "model/net/losses.h"
 #include "model/net/spatial_lm.h"
 #include "model/net/train_util.h"
+#include "model/qa/rng.h"
 
 namespace model {
 
@@ -27,6 +30,46 @@ struct ScanItem {
   std::vector<QuestionExample> questions;
   PointTokens tokens;  // cached when the encoder is frozen
 };
+
+// A digest of everything the run's gradient steps depend on besides the seed: the config,
+// and per scan (in training order) its token, point file size and every question record.
+// A resumed run refuses other data, so "same losses as an uninterrupted run" can hold.
+std::string training_data_digest(const NetConfig& cfg, const std::map<std::string, ScanItem>& items,
+                                 const std::vector<QaRecord>& records) {
+  std::map<std::string, const QaRecord*> by_id;
+  for (const auto& r : records) by_id[r.id] = &r;
+  uint64_t h = fnv1a64(config_to_json(cfg));
+  for (const auto& [token, item] : items) {
+    h = fnv1a64(token, h);
+    const auto& pts = item.scene->points;
+    if (!pts.empty()) {  // in memory (tests, hand-built scenes): the points themselves
+      h = fnv1a64(std::string_view(reinterpret_cast<const char*>(pts.data()), pts.size() * sizeof(pts[0])), h);
+    } else {             // on disk: the scan file's size (reading every scan would cost minutes)
+      std::error_code ec;
+      const auto size = std::filesystem::file_size(item.scene->scan_path, ec);
+      h = fnv1a64(item.scene->lidar_path + "|" + std::to_string(ec ? 0 : size), h);
+    }
+    for (const auto& q : item.questions) h = fnv1a64(to_json_line(*by_id.at(q.qa_id)), h);
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+// Refuses a resume whose schedule, data or program differ from the checkpoint's.
+void check_resume(const TrainState& st, int64_t total, const std::string& digest, const TrainOptions& opt) {
+  const std::string& path = opt.resume;
+  if (st.total_steps != total)
+    throw std::runtime_error(path + ": the run was scheduled for " + std::to_string(st.total_steps) +
+                             " steps, this one for " + std::to_string(total) +
+                             "; pass the same --epochs / --max-steps (the total, not the remainder)");
+  if (!st.data_digest.empty() && st.data_digest != digest)
+    throw std::runtime_error(path + ": trained on data with digest " + st.data_digest + ", this run has " + digest +
+                             " (other QA records, keyframes or config); regenerate the data from the same seeds");
+  if (!opt.allow_other_build && !st.build_commit.empty() && st.build_commit != build_commit())
+    throw std::runtime_error(path + ": written by the build of " + st.build_commit + ", this program is " +
+                             build_commit() + "; rebuild that commit, or pass --allow-other-build to continue anyway");
+}
 
 }  // namespace
 
@@ -118,11 +161,30 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
   sum.total_steps = total;
   sum.scans = static_cast<int>(scans.size());
   sum.questions = nq;
+  const std::string digest = training_data_digest(cfg, items, data.records);
+  sum.data_digest = digest;
+  if (resuming) check_resume(resume_ck.state, total, digest, opt);
+  RunningMean m_loss, m_lm, m_l1, m_con, m_acc;
+  RunningMean* window[] = {&m_loss, &m_lm, &m_l1, &m_con, &m_acc};
+  if (resuming && resume_ck.state.log_window.size() == 2 * std::size(window)) {
+    for (size_t k = 0; k < std::size(window); ++k) {
+      window[k]->sum = resume_ck.state.log_window[2 * k];
+      window[k]->n = static_cast<int64_t>(resume_ck.state.log_window[2 * k + 1]);
+    }
+  }
   auto save = [&](double last_loss, const std::string& path, bool with_optimizer) {
     Checkpoint ck;
     ck.config = cfg;
     ck.vocabulary = tok.words();
-    ck.state = {step, total, last_loss};
+    ck.state.step = step;
+    ck.state.total_steps = total;
+    ck.state.last_loss = last_loss;
+    ck.state.data_digest = digest;
+    ck.state.build_commit = build_commit();
+    for (const RunningMean* m : window) {
+      ck.state.log_window.push_back(m->sum);
+      ck.state.log_window.push_back(static_cast<double>(m->n));
+    }
     ck.tensors = module_tensors(*model);
     if (with_optimizer) {
       std::ostringstream os;
@@ -134,10 +196,9 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
   model->train();
   const auto tl = clock::now();
   const int64_t start_step = step;
-  RunningMean m_loss, m_lm, m_l1, m_con, m_acc;
   std::vector<size_t> order;
   int64_t order_epoch = -1;
-  double last_loss = 0;
+  double last_loss = resuming ? resume_ck.state.last_loss : 0;
   while (step < total) {
     const int64_t epoch = step / spe;
     if (epoch != order_epoch) {  // the epoch's scan order depends only on (seed, epoch): resumable
@@ -193,6 +254,12 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
     if (step % opt.save_every == 0) save(last_loss, opt.out, true);
     if (opt.time_budget_s > 0 && std::chrono::duration<double>(clock::now() - t0).count() > opt.time_budget_s) {
       log.line("time budget of " + std::to_string(opt.time_budget_s) + " s reached at step " + std::to_string(step));
+      sum.interrupted = step < total;
+      break;
+    }
+    if (opt.stop_requested && opt.stop_requested() && step < total) {
+      log.line("stopped at step " + std::to_string(step) + "; continue with --resume " + opt.out);
+      sum.interrupted = true;
       break;
     }
   }

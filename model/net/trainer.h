@@ -26,6 +26,11 @@ struct TrainOptions {
   double time_budget_s = 0;         // > 0: stop, save and return once exceeded
   int64_t max_steps = 0;            // > 0: cap on optimiser steps
   bool quiet = false;               // no progress on stdout (the log file is still written)
+  // Resuming under another build than the one that wrote the checkpoint is refused unless set:
+  // the losses of a resumed run equal an uninterrupted one only for the same program.
+  bool allow_other_build = false;
+  // Asked after every optimiser step; true saves the checkpoint and returns (SIGINT, tests).
+  std::function<bool()> stop_requested;
 };
 
 struct TrainData {
@@ -38,6 +43,8 @@ struct TrainSummary {
   int scans = 0, questions = 0;
   double seconds = 0;
   std::vector<double> loss_per_step;  // mean loss of each optimiser step this run
+  bool interrupted = false;           // stopped by stop_requested or the time budget
+  std::string data_digest;            // what the run trained on (see train_model)
 };
 
 TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptions& opt);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -106,4 +107,16 @@ TEST_F(QaCli, BadInputLeavesNoFile) {
   EXPECT_NE(sh(kCli + " qa --dataroot " + broken.string() + " --out " + out.string()), 0);
   EXPECT_FALSE(fs::exists(out));
   EXPECT_FALSE(fs::exists(out.string() + ".tmp"));
+}
+
+TEST_F(QaCli, AllItemsIsEveryCapAtItsLargest) {
+  if (!have_sim) GTEST_SKIP() << "spatiallidar sim is not built here";
+  ASSERT_EQ(sh(qa("default.jsonl")), 0);
+  ASSERT_EQ(sh(qa("all.jsonl", "--all-items")), 0);
+  ASSERT_EQ(sh(qa("max.jsonl", "--localization 8 --object-identification 1000 --object-identification-prob 1 "
+                               "--single-step 100000 --multi-step 100000 --maneuver 3")), 0);
+  const std::string all = slurp(dir / "all.jsonl");
+  EXPECT_EQ(all, slurp(dir / "max.jsonl"));
+  auto lines = [](const std::string& s) { return std::count(s.begin(), s.end(), '\n'); };
+  EXPECT_GT(lines(all), 3 * lines(slurp(dir / "default.jsonl")));
 }

@@ -1,0 +1,140 @@
+// An interrupted and resumed run is the uninterrupted run: the same loss at every step and
+// the same progress log, at the same thread count. A resume on other data, with another
+// total, or under another build is refused by name.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <unistd.h>
+
+#include "model/net/checkpoint.h"
+#include "model/net/trainer.h"
+#include "synthetic.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+// The "step G/T epoch E loss ... lr X" part of each progress line (no time stamp, rate, ETA).
+std::vector<std::string> progress_lines(const std::string& log_path) {
+  std::ifstream f(log_path);
+  std::vector<std::string> out;
+  const std::regex re("(step [0-9]+/[0-9]+ epoch .* lr [^ ]+)");
+  for (std::string line; std::getline(f, line);) {
+    std::smatch m;
+    if (std::regex_search(line, m, re)) out.push_back(m[1]);
+  }
+  return out;
+}
+
+class TrainResume : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() / ("sl_net_resume_" + std::to_string(::getpid()));
+    fs::create_directories(dir_);
+    set_ = model::testing::make_synthetic_set(/*scenes=*/10, /*train=*/10, /*seed=*/5);
+    cfg_ = model::tiny_config();
+    cfg_.scans_per_step = 2;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  model::TrainOptions options(const std::string& name) const {
+    model::TrainOptions o;
+    o.out = (dir_ / (name + ".ckpt")).string();
+    o.quiet = true;
+    o.threads = 1;
+    o.max_steps = kTotal;
+    o.log_every = 2;     // an odd stop step leaves the log's averaging window half full
+    o.save_every = 1000;
+    return o;
+  }
+  model::TrainSummary train(const model::TrainOptions& o) {
+    model::TrainData data{set_.scenes, set_.records};
+    return model::train_model(cfg_, data, o);
+  }
+
+  static constexpr int64_t kTotal = 9;
+  fs::path dir_;
+  model::testing::SyntheticSet set_;
+  model::NetConfig cfg_;
+};
+
+TEST_F(TrainResume, InterruptedThenResumedEqualsUninterrupted) {
+  const auto whole = train(options("whole"));
+  ASSERT_EQ(whole.steps, kTotal);
+  ASSERT_FALSE(whole.interrupted);
+
+  auto first = options("parts");
+  int polls = 0;
+  first.stop_requested = [&] { return ++polls == 5; };
+  const auto a = train(first);
+  ASSERT_TRUE(a.interrupted);
+  ASSERT_EQ(a.steps, 5);
+  EXPECT_EQ(model::net::read_checkpoint(first.out).state.step, 5);
+
+  auto second = options("parts");  // same out and log: the run continues in place
+  second.resume = second.out;
+  const auto b = train(second);
+  EXPECT_FALSE(b.interrupted);
+  ASSERT_EQ(b.steps, kTotal);
+
+  std::vector<double> joined = a.loss_per_step;
+  joined.insert(joined.end(), b.loss_per_step.begin(), b.loss_per_step.end());
+  ASSERT_EQ(joined.size(), whole.loss_per_step.size());
+  for (size_t i = 0; i < joined.size(); ++i) EXPECT_EQ(joined[i], whole.loss_per_step[i]) << "step " << i + 1;
+
+  const auto log_whole = progress_lines(options("whole").out + ".log");
+  const auto log_parts = progress_lines(first.out + ".log");
+  EXPECT_EQ(log_whole.size(), 5u);  // steps 2, 4, 6, 8 and the last
+  EXPECT_EQ(log_parts, log_whole);
+  EXPECT_EQ(a.data_digest, whole.data_digest);
+}
+
+TEST_F(TrainResume, RefusesAnotherTotalOtherDataAndAnotherBuild) {
+  auto first = options("run");
+  int polls = 0;
+  first.stop_requested = [&] { return ++polls == 3; };
+  ASSERT_TRUE(train(first).interrupted);
+
+  auto other_total = options("run");
+  other_total.resume = other_total.out;
+  other_total.out = (dir_ / "other_total.ckpt").string();
+  other_total.max_steps = kTotal - 2;  // the remainder instead of the total
+  try {
+    train(other_total);
+    FAIL() << "a resume with another total was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("scheduled for 9 steps"), std::string::npos) << e.what();
+  }
+
+  auto other_data = options("run");
+  other_data.resume = other_data.out;
+  other_data.out = (dir_ / "other_data.ckpt").string();
+  set_.records.pop_back();
+  try {
+    train(other_data);
+    FAIL() << "a resume on other data was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("digest"), std::string::npos) << e.what();
+  }
+  set_ = model::testing::make_synthetic_set(10, 10, 5);
+
+  auto ck = model::net::read_checkpoint(first.out);
+  ck.state.build_commit = "0000000000000000000000000000000000000000";
+  const std::string foreign = (dir_ / "foreign.ckpt").string();
+  model::net::save_checkpoint(foreign, ck);
+  auto other_build = options("run");
+  other_build.resume = foreign;
+  other_build.out = (dir_ / "other_build.ckpt").string();
+  try {
+    train(other_build);
+    FAIL() << "a resume under another build was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("--allow-other-build"), std::string::npos) << e.what();
+  }
+  other_build.allow_other_build = true;
+  EXPECT_EQ(train(other_build).steps, kTotal);
+}
+
+}  // namespace
