@@ -42,6 +42,10 @@ const char* format_name(DataFormat f);
 // Dataset::problems and skips them.
 Dataset load_dataset(const LoadOptions& options);
 
+// Every file a command that loaded `ds` reads (tables, scans, labels, calibration, box
+// sidecars), for model::check_outputs: no output may replace one of them.
+std::vector<std::string> dataset_inputs(const Dataset& ds);
+
 // Reads the scan of `scene` (scene.scan_path) into scene.points. Throws DataError for
 // an odd-sized or truncated file or non-finite values, naming the file.
 void load_points(Scene& scene);

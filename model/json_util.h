@@ -8,8 +8,7 @@ namespace model {
 
 // Reads a text file into lines; throws std::runtime_error naming the file when it cannot be read.
 std::vector<std::string> read_lines(const std::string& path);
-// Writes `content` to path + ".tmp", flushes it to disk, then renames over `path`, so a reader
-// never sees a partial file. Throws std::runtime_error naming the path on any failure.
+// write_output(path, content) with no inputs to check against (model/output_file.h).
 void write_file_atomically(const std::string& path, const std::string& content);
 
 }  // namespace model

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "model/json_util.h"
+#include "model/output_file.h"
 
 namespace model {
 
@@ -153,13 +154,18 @@ std::vector<QaRecord> read_qa_jsonl(const std::string& path) {
   return out;
 }
 
-void write_qa_jsonl(const std::string& path, const std::vector<QaRecord>& records) {
+std::string qa_jsonl_text(const std::vector<QaRecord>& records) {
   std::string content;
   for (const auto& r : records) {
     content += to_json_line(r);
     content += '\n';
   }
-  write_file_atomically(path, content);
+  return content;
+}
+
+void write_qa_jsonl(const std::string& path, const std::vector<QaRecord>& records,
+                    const std::vector<std::string>& inputs) {
+  write_output(path, qa_jsonl_text(records), inputs);
 }
 
 }  // namespace model

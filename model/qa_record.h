@@ -43,7 +43,11 @@ std::string to_json_line(const QaRecord& r);
 QaRecord qa_from_json_line(const std::string& line, const std::string& where);
 // Reads a whole file; throws naming the file and line of the first bad record.
 std::vector<QaRecord> read_qa_jsonl(const std::string& path);
-// Writes to path + ".tmp" and renames, so no partial file is ever left as if complete.
-void write_qa_jsonl(const std::string& path, const std::vector<QaRecord>& records);
+// The JSONL text of `records`, one line each.
+std::string qa_jsonl_text(const std::vector<QaRecord>& records);
+// Writes through model::write_output, refusing an output that is one of `inputs`; no partial
+// file is ever left as if complete.
+void write_qa_jsonl(const std::string& path, const std::vector<QaRecord>& records,
+                    const std::vector<std::string>& inputs = {});
 
 }  // namespace model

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "model/output_file.h"
 #include "viz/headless.h"
 
 namespace viz {
@@ -26,6 +27,13 @@ struct FileCloser {
 
 void check(int rc, const std::string& path, const char* what) {
   if (rc != 0) throw std::runtime_error(path + ": " + what + ": " + spng_strerror(rc));
+}
+
+// spng's write callback: the encoded bytes gather in memory (a figure's PNG is at most a few
+// MiB) and go to the OutputFile in one write, not one system call per chunk.
+int append_to_string(spng_ctx*, void* user, void* data, size_t n) {
+  static_cast<std::string*>(user)->append(static_cast<const char*>(data), n);
+  return 0;
 }
 
 int spng_filter(PngFilter f) {
@@ -56,13 +64,12 @@ void write_png(const std::string& path, const Image& img, const PngOptions& opti
     throw std::runtime_error(path + ": image to write has an inconsistent size");
   bool opaque = true;
   for (size_t i = 3; i < img.rgba.size() && opaque; i += 4) opaque = img.rgba[i] == 255;
-  const std::string tmp = path + ".tmp";
+  model::OutputFile file(path);  // refuses a bad destination before encoding
+  std::string png;
   {
-    std::unique_ptr<FILE, FileCloser> f(std::fopen(tmp.c_str(), "wb"));
-    if (!f) throw std::runtime_error(tmp + ": cannot open for writing");
     std::unique_ptr<spng_ctx, CtxDeleter> ctx(spng_ctx_new(SPNG_CTX_ENCODER));
     if (!ctx) throw std::runtime_error(path + ": spng_ctx_new failed");
-    check(spng_set_png_file(ctx.get(), f.get()), path, "spng_set_png_file");
+    check(spng_set_png_stream(ctx.get(), &append_to_string, &png), path, "spng_set_png_stream");
     spng_ihdr ihdr{};
     ihdr.width = uint32_t(img.width);
     ihdr.height = uint32_t(img.height);
@@ -93,12 +100,9 @@ void write_png(const std::string& path, const Image& img, const PngOptions& opti
         if (rc != 0 && !(rc == SPNG_EOI && y == img.height - 1)) check(rc, path, "encode row");
       }
     }
-    if (std::fflush(f.get()) != 0) throw std::runtime_error(tmp + ": write failed (disk full?)");
   }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename " + tmp + " into place");
-  }
+  file.write(png);
+  file.commit();
 }
 
 Image read_png(const std::string& path) {

@@ -17,6 +17,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "model/output_file.h"
+
 namespace viz {
 namespace {
 
@@ -58,6 +60,7 @@ class TokenGrid {
 }  // namespace
 
 VtpStats export_vtp(const std::string& path, const model::Scene& scene, const model::Trace* trace) {
+  model::OutputFile file(path);  // refuses a bad destination before anything is built
   VtpStats st;
   vtkNew<vtkPoints> pts;
   pts->SetDataTypeToFloat();
@@ -182,20 +185,14 @@ VtpStats export_vtp(const std::string& path, const model::Scene& scene, const mo
   poly->GetCellData()->AddArray(box_index);
   st.points = pts->GetNumberOfPoints();
 
-  const std::string tmp = path + ".tmp.vtp";
   vtkNew<vtkXMLPolyDataWriter> w;
-  w->SetFileName(tmp.c_str());
+  w->WriteToOutputStringOn();
   w->SetInputData(poly);
   w->SetDataModeToAppended();
   w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": vtkXMLPolyDataWriter failed (folder missing or disk full?)");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot move the written file into place");
-  }
+  if (w->Write() != 1) throw std::runtime_error(path + ": vtkXMLPolyDataWriter failed");
+  file.write(w->GetOutputString());
+  file.commit();
   return st;
 }
 

@@ -1,12 +1,15 @@
 // `spatiallidar eval`: the paper's tables for one checkpoint on QA records.
 #include <cstdio>
-#include <fstream>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "app/cli/dataset_args.h"
 #include "model/dataset.h"
 #include "model/net/evaluator.h"
+#include "model/output_file.h"
 
 namespace app {
 
@@ -27,23 +30,40 @@ int cmd_eval(int argc, char** argv) {
   if (split != "val" && split != "train" && split != "all") throw UsageError("--split must be val, train or all");
   const std::string ckpt = a.get("checkpoint", model::default_checkpoint_path());
   const std::string out = a.required("out");
+  const std::string qa_path = a.required("qa");
+  const std::string traces_path = a.get("traces", "");
+  const std::string md_path = a.get("md", "");
+  std::vector<std::string> outputs{out};
+  for (const std::string& o : {md_path, traces_path})
+    if (!o.empty()) outputs.push_back(o);
+  model::check_outputs(outputs, {qa_path, ckpt});  // before the model loads: a bad --out fails at once
   const int threads = static_cast<int>(a.get_int("threads", 0));
   if (threads > 0) setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
   auto session = model::InferenceSession::load(ckpt);
   const model::LoadOptions lo = dataset_options(a);
   auto ds = model::load_dataset(lo);
-  auto records = model::read_qa_jsonl(a.required("qa"));
+  std::vector<std::string> inputs = model::dataset_inputs(ds);
+  inputs.insert(inputs.end(), {qa_path, ckpt});
+  model::check_outputs(outputs, inputs);
+  model::OutputFile report(out, inputs);
+  std::optional<model::OutputFile> md;
+  if (!md_path.empty()) md.emplace(md_path, inputs);
+  auto records = model::read_qa_jsonl(qa_path);
   model::EvalOptions opt;
   opt.split = split;
-  opt.traces_path = a.get("traces", "");
+  opt.traces_path = traces_path;
   opt.limit = static_cast<int>(a.get_int("limit", 0));
   opt.quiet = a.has("quiet");
   auto rep = model::evaluate(session, ds.keyframes, records, opt);
   const std::string tables = model::report_tables(rep);
   std::printf("%s", tables.c_str());
-  std::ofstream(out) << model::report_to_json(rep) << "\n";
-  if (auto md = a.maybe("md")) std::ofstream(*md) << tables;
   if (rep.queries == 0) throw std::runtime_error("no QA record of split '" + split + "' could be evaluated");
+  report.write(model::report_to_json(rep) + "\n");
+  report.commit();
+  if (md) {
+    md->write(tables);
+    md->commit();
+  }
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/dataset_args.h"
 #include "model/dataset.h"
+#include "model/output_file.h"
 #include "model/trace.h"
 #ifdef SL_HAVE_VTK
 #include "viz/figure_builders.h"
@@ -65,6 +66,9 @@ int cmd_export_vtp(int argc, char** argv) {
   if (!found)
     throw model::DataError(lo.dataroot + ": sample token '" + token + "' is not a keyframe (" +
                            std::to_string(ds.keyframes.size()) + " keyframes)");
+  std::vector<std::string> inputs = model::dataset_inputs(ds);
+  if (args.has("traces")) inputs.push_back(args.required("traces"));
+  model::check_outputs({out}, inputs);
   model::Scene scene = *found;
   model::load_points(scene);
   if (trace) {

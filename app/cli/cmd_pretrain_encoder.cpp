@@ -6,6 +6,7 @@
 #include "app/cli/commands.h"
 #include "model/dataset.h"
 #include "model/net/trainer.h"
+#include "model/output_file.h"
 
 namespace app {
 
@@ -34,6 +35,7 @@ int cmd_pretrain_encoder(int argc, char** argv) {
   lo.dataroot = a.required("dataroot");
   lo.version = a.get("version", "");
   auto ds = model::load_dataset(lo);
+  model::check_outputs({opt.out, opt.log_path.empty() ? opt.out + ".log" : opt.log_path}, model::dataset_inputs(ds));
   const std::string split = a.get("split", "train");
   std::vector<model::Scene> scenes;
   for (auto& s : ds.keyframes)

@@ -10,7 +10,7 @@
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
 #include "model/dataset.h"
-#include "model/json_util.h"
+#include "model/output_file.h"
 #include "model/qa/generator.h"
 #include "model/qa_record.h"
 
@@ -83,12 +83,6 @@ std::string stats_json_path(const std::string& md) {
   return md + ".json";
 }
 
-void require_dir_of(const std::string& file, const char* flag) {
-  const std::filesystem::path dir = std::filesystem::path(file).parent_path();
-  if (!dir.empty() && !std::filesystem::is_directory(dir))
-    throw UsageError(std::string("--") + flag + " " + file + ": folder " + dir.string() + " does not exist");
-}
-
 }  // namespace
 
 int cmd_qa(int argc, char** argv) {
@@ -135,11 +129,14 @@ int cmd_qa(int argc, char** argv) {
   qa.maneuver = cap(args, "maneuver", qa.maneuver, model::kNumManeuvers);
   qa.balance_maneuvers = !args.has("no-balance");
   const std::string stats_md = args.get("stats", "");
-  require_dir_of(out, "out");
-  if (!stats_md.empty()) require_dir_of(stats_md, "stats");
+  std::vector<std::string> outputs{out};
+  if (!stats_md.empty()) outputs.insert(outputs.end(), {stats_md, stats_json_path(stats_md)});
+  model::check_outputs(outputs, {});
 
   // Everything is computed in memory first; files are written only at the end.
   const model::Dataset ds = model::load_dataset(load);
+  const std::vector<std::string> inputs = model::dataset_inputs(ds);
+  model::check_outputs(outputs, inputs);
   if (ds.skipped_keyframes > 0 || !ds.problems.empty()) {
     std::fprintf(stderr, "spatiallidar qa: skipped %d broken keyframe(s); %zu problem(s), first: %s\n",
                  ds.skipped_keyframes, ds.problems.size(), ds.problems.empty() ? "-" : ds.problems[0].c_str());
@@ -152,16 +149,15 @@ int cmd_qa(int argc, char** argv) {
   const model::QaResult res = model::generate_qa(ds.keyframes, run);
   if (tty) bar.finish();
 
-  model::write_qa_jsonl(out, res.records);
+  // A run is complete with all its files or not at all: each is written to its temp file
+  // first, and only then are they renamed into place.
+  std::vector<model::OutputFile> files;
+  files.emplace_back(out, inputs).write(model::qa_jsonl_text(res.records));
   if (!stats_md.empty()) {
-    try {
-      model::write_file_atomically(stats_md, model::qa_stats_markdown(res.stats));
-      model::write_file_atomically(stats_json_path(stats_md), model::qa_stats_json(res.stats));
-    } catch (...) {
-      std::filesystem::remove(out);  // a run is complete with all its files or not at all
-      throw;
-    }
+    files.emplace_back(stats_md, inputs).write(model::qa_stats_markdown(res.stats));
+    files.emplace_back(outputs[2], inputs).write(model::qa_stats_json(res.stats));
   }
+  for (auto& f : files) f.commit();
   long per_task[model::kNumTasks] = {};
   for (const auto& r : res.records) ++per_task[static_cast<int>(r.task)];
   std::printf("qa: %zu records from %ld keyframes -> %s (", res.records.size(), res.stats.keyframes, out.c_str());

@@ -18,6 +18,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/dataset_args.h"
 #include "model/dataset.h"
+#include "model/output_file.h"
 #include "model/qa_record.h"
 #include "model/trace.h"
 #include "viz/figure_builders.h"
@@ -249,6 +250,11 @@ int cmd_render(int argc, char** argv) {
   } else {
     jobs[0].out = out;
   }
+  std::vector<std::string> inputs = model::dataset_inputs(ds), outputs;
+  for (const char* flag : {"qa", "traces", "checkpoint", "ids", "recipe"})
+    if (args.has(flag)) inputs.push_back(args.required(flag));
+  for (const auto& j : jobs) outputs.push_back(j.out);
+  model::check_outputs(outputs, inputs);
 
   // Shared normalisation: one range per quantity over the whole batch.
   if (recipe.normalisation == viz::Normalisation::shared) {

@@ -6,6 +6,7 @@
 #include "app/cli/dataset_args.h"
 #include "model/dataset.h"
 #include "model/net/trainer.h"
+#include "model/output_file.h"
 
 namespace app {
 
@@ -51,6 +52,11 @@ int cmd_train(int argc, char** argv) {
   const model::LoadOptions lo = dataset_options(a);
   model::TrainData data;
   auto ds = model::load_dataset(lo);
+  std::vector<std::string> inputs = model::dataset_inputs(ds);
+  inputs.insert(inputs.end(), {a.required("qa"), opt.encoder_checkpoint});  // not --resume: it may be --out
+  std::vector<std::string> outputs{opt.out, opt.log_path.empty() ? opt.out + ".log" : opt.log_path};
+  if (!opt.export_path.empty()) outputs.push_back(opt.export_path);
+  model::check_outputs(outputs, inputs);
   data.scenes = std::move(ds.keyframes);
   data.records = model::read_qa_jsonl(a.required("qa"));
   auto sum = model::train_model(cfg, data, opt);

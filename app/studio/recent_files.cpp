@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/output_file.h"
+
 namespace app {
 
 namespace fs = std::filesystem;
@@ -69,15 +71,7 @@ void save_recent_files(const std::string& path, const RecentFiles& recent) {
   fs::path p(path);
   std::error_code ec;
   if (p.has_parent_path()) fs::create_directories(p.parent_path(), ec);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    if (!out) throw std::runtime_error(tmp + ": cannot write recent files");
-    out << j.dump(2) << "\n";
-    if (!out) throw std::runtime_error(tmp + ": write failed");
-  }
-  fs::rename(tmp, p, ec);
-  if (ec) throw std::runtime_error(path + ": cannot rename " + tmp + ": " + ec.message());
+  model::write_output(path, j.dump(2) + "\n");
 }
 
 }  // namespace app

@@ -6,6 +6,8 @@
 #include <cstdio>
 #include <fstream>
 
+#include "model/output_file.h"
+
 namespace app {
 
 void UiMap::note_last_item(const std::string& name, const std::string& text) {
@@ -21,12 +23,7 @@ void write_ui_map(const std::string& path, const UiMap& map) {
   nlohmann::json items = nlohmann::json::object();
   for (const auto& it : map.items)
     items[it.name] = {{"x", it.rect.x}, {"y", it.rect.y}, {"w", it.rect.w}, {"h", it.rect.h}, {"text", it.text}};
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::trunc);
-    out << nlohmann::json{{"items", items}}.dump(1) << "\n";
-  }
-  std::rename(tmp.c_str(), path.c_str());
+  model::write_output(path, nlohmann::json{{"items", items}}.dump(1) + "\n");
 }
 
 }  // namespace app

@@ -1,6 +1,8 @@
 // load_dataset(): picks the loader for the dataroot's layout.
 #include "model/dataset.h"
 
+#include <filesystem>
+
 #include "model/io/parsers.h"
 
 namespace model {
@@ -29,6 +31,32 @@ Dataset load_dataset(const LoadOptions& options) {
     case DataFormat::pcd: return io::load_pcd(options);
   }
   throw DataError("unknown dataset format");
+}
+
+std::vector<std::string> dataset_inputs(const Dataset& ds) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> files;
+  std::error_code ec;
+  auto add_folder = [&](const fs::path& dir) {
+    for (fs::directory_iterator it(dir, ec), end; !ec && it != end; it.increment(ec))
+      if (it->is_regular_file(ec)) files.push_back(it->path().string());
+  };
+  if (ds.format == DataFormat::nuscenes && !ds.version.empty()) add_folder(fs::path(ds.dataroot) / ds.version);
+  if (ds.format == DataFormat::kitti) add_folder(fs::path(ds.dataroot) / "ImageSets");
+  for (const Scene& s : ds.keyframes) {
+    files.push_back(s.scan_path);
+    if (!s.lidarseg_path.empty()) files.push_back(s.lidarseg_path);
+    const fs::path scan(s.scan_path);
+    if (ds.format == DataFormat::kitti) {
+      const fs::path part = scan.parent_path().parent_path();
+      const std::string id = scan.stem().string();
+      files.push_back((part / "label_2" / (id + ".txt")).string());
+      files.push_back((part / "calib" / (id + ".txt")).string());
+    } else if (ds.format == DataFormat::pcd) {
+      files.push_back((scan.parent_path() / (scan.stem().string() + ".boxes.json")).string());
+    }
+  }
+  return files;
 }
 
 }  // namespace model

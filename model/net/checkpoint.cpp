@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/output_file.h"
+
 namespace model::net {
 
 namespace {
@@ -68,14 +70,7 @@ void save_checkpoint(const std::string& path, const Checkpoint& ck) {
   put<uint64_t>(out, ck.optimizer_blob.size());
   out += ck.optimizer_blob;
   put<uint64_t>(out, fnv1a(out.data(), out.size()));
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp, std::ios::binary);
-    if (!f) throw std::runtime_error(tmp + ": cannot write checkpoint");
-    f.write(out.data(), static_cast<std::streamsize>(out.size()));
-    if (!f) throw std::runtime_error(tmp + ": write failed (disk full?)");
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) throw std::runtime_error(path + ": cannot rename " + tmp + " into place");
+  write_output(path, out);
 }
 
 Checkpoint read_checkpoint(const std::string& path) {

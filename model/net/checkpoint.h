@@ -27,7 +27,7 @@ struct Checkpoint {
   std::string optimizer_blob;                 // torch::save of the optimiser ("" = none)
 };
 
-// Writes to path + ".tmp" then renames.
+// Written through model::write_output (exclusive temp file, checked writes, rename).
 void save_checkpoint(const std::string& path, const Checkpoint& ck);
 // Throws std::runtime_error naming the file: missing, not a checkpoint, truncated, checksum.
 Checkpoint read_checkpoint(const std::string& path);

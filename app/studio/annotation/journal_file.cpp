@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "app/studio/annotation/checksums.h"
+#include "model/output_file.h"
 
 namespace app {
 
@@ -47,11 +48,6 @@ void lock_or_throw(int fd, const std::string& path) {
   }
 }
 
-std::string parent_dir(const std::string& path) {
-  std::string dir = std::filesystem::path(path).parent_path().string();
-  return dir.empty() ? "." : dir;
-}
-
 }  // namespace
 
 std::string seal_line(const std::string& payload) {
@@ -74,36 +70,7 @@ std::optional<std::string> unseal_line(const std::string& line) {
   return payload;
 }
 
-void fsync_directory(const std::string& dir) {
-  int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd < 0) throw std::runtime_error(sys_error("cannot open directory to fsync it", dir));
-  int rc = ::fsync(fd);
-  int err = errno;
-  ::close(fd);
-  errno = err;
-  if (rc != 0) throw std::runtime_error(sys_error("fsync of the directory failed", dir));
-}
-
-void write_file_durably(const std::string& path, const std::string& content) {
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) throw std::runtime_error(sys_error("cannot create", tmp));
-  try {
-    write_all(fd, content, tmp);
-    if (::fsync(fd) != 0) throw std::runtime_error(sys_error("fsync failed", tmp));
-  } catch (...) {
-    ::close(fd);
-    ::unlink(tmp.c_str());
-    throw;
-  }
-  ::close(fd);
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::string msg = sys_error("cannot rename " + tmp + " to it", path);
-    ::unlink(tmp.c_str());
-    throw std::runtime_error(msg);
-  }
-  fsync_directory(parent_dir(path));
-}
+void write_file_durably(const std::string& path, const std::string& content) { model::write_output(path, content); }
 
 JournalFile::JournalFile(JournalFile&& o) noexcept
     : fd_(o.fd_), path_(std::move(o.path_)), size_(o.size_), file_size_(o.file_size_) {
@@ -137,36 +104,15 @@ JournalFile JournalFile::adopt(const std::string& path, int fd, long long size, 
 
 JournalFile JournalFile::create(const std::string& path, const std::string& first_payload) {
   std::string line = seal_line(first_payload);
-  // Written beside it, fsynced, then link()ed into place: unlike rename(), link() fails when the
+  // Written beside it, fsynced, then linked into place: unlike a rename, that fails when the
   // name exists, so two studios starting on the same QA file cannot replace each other's journal.
-  std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  int tfd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (tfd < 0) throw JournalError(sys_error("cannot create", tmp));
   try {
-    write_all(tfd, line, tmp);
-    if (::fsync(tfd) != 0) throw std::runtime_error(sys_error("fsync failed", tmp));
-  } catch (...) {
-    ::close(tfd);
-    ::unlink(tmp.c_str());
-    throw;
+    model::OutputFile f(path);
+    f.write(line);
+    if (!f.commit_new()) throw JournalError(path + ": journal exists already");
+  } catch (const model::OutputError& e) {
+    throw JournalError(std::string("cannot create the journal: ") + e.what());
   }
-  ::close(tfd);
-  int linked = ::link(tmp.c_str(), path.c_str());
-  int link_errno = errno;
-  if (linked != 0 && (link_errno == EPERM || link_errno == EOPNOTSUPP || link_errno == ENOSYS) &&
-      !std::filesystem::exists(path)) {
-    // A filesystem without hard links (FAT, some network mounts): rename, racy only between
-    // two studios starting within the same instant.
-    linked = ::rename(tmp.c_str(), path.c_str());
-    link_errno = errno;
-  }
-  ::unlink(tmp.c_str());
-  if (linked != 0) {
-    errno = link_errno;
-    if (link_errno == EEXIST) throw JournalError(path + ": journal exists already");
-    throw JournalError(sys_error("cannot create the journal", path));
-  }
-  fsync_directory(parent_dir(path));
   int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) throw JournalError(sys_error("cannot open the new journal", path));
   lock_or_throw(fd, path);

@@ -22,10 +22,8 @@ std::string seal_line(const std::string& payload);
 // line (without '\n') -> its payload when the crc matches, nullopt otherwise.
 std::optional<std::string> unseal_line(const std::string& line);
 
-// fsync of a directory, so a created or renamed entry in it survives a crash.
-void fsync_directory(const std::string& dir);
-// Writes `content` to a temporary file beside `path`, fsyncs it, renames it over `path` and
-// fsyncs the directory: `path` holds the old content or the new, never a mix.
+// model::write_output: temp file beside `path`, fsynced, renamed over it, folder fsynced, so
+// `path` holds the old content or the new, never a mix.
 void write_file_durably(const std::string& path, const std::string& content);
 
 class JournalFile {

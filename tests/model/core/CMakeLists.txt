@@ -1,2 +1,2 @@
-sl_add_test(NAME test_model_core SOURCES test_classes.cpp test_qa_record.cpp test_trace.cpp
+sl_add_test(NAME test_model_core SOURCES test_classes.cpp test_qa_record.cpp test_trace.cpp test_output_file.cpp
             LIBS sl_model LABELS core)
