@@ -21,6 +21,7 @@ set(sl_io_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/splits.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/kitti.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/pcd.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/module_loader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/nuscenes_splits_embed.cpp)
 target_sources(sl_model PRIVATE ${sl_io_sources})

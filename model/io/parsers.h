@@ -137,7 +137,34 @@ std::vector<std::pair<std::string, std::string>> parse_split_json(std::string_vi
 // lists are compiled into the library (assets/nuscenes_splits.json).
 std::string official_nuscenes_split(const std::string& version, const std::string& scene_name);
 
-// Reads a .pcd file through PCL (PointXYZI; ring = 0). Throws DataError naming the file.
+// ---------------------------------------------------------------- PCD scans
+
+struct PcdField {
+  std::string name;
+  int size = 4;     // bytes per value: 1, 2, 4, 8
+  char type = 'F';  // F float, I signed, U unsigned
+  int count = 1;    // values per point
+};
+struct PcdHeader {
+  enum class Data { ascii, binary, binary_compressed };
+  std::vector<PcdField> fields;
+  uint64_t width = 0, height = 0, points = 0;
+  Data data = Data::ascii;
+  size_t data_offset = 0;    // first byte after the DATA line
+  uint64_t point_bytes = 0;  // one point over all fields
+  bool organized() const { return height > 1; }
+};
+
+// The header of a .pcd file (`bytes` holds at least its first 64 KiB, `file_size` is the whole
+// file's), checked so that PCL never reads past the end or allocates from a bogus POINTS:
+// x, y, z (and intensity, when present) must be float32; POINTS = WIDTH x HEIGHT; the binary
+// body must fit the file. Throws DataError naming the file and the header line.
+PcdHeader parse_pcd_header(std::string_view bytes, uint64_t file_size, const std::string& path);
+PcdHeader read_pcd_header(const std::string& path);
+
+// Reads a .pcd file through PCL (PointXYZI; ring = 0) once its header passed. In an organized
+// cloud (HEIGHT > 1) a point whose x, y or z is NaN is a missing return and is dropped; any
+// other non-finite value is an error. Throws DataError naming the file.
 std::vector<LidarPoint> read_pcd_points(const std::string& path);
 
 // Loaders behind load_dataset().

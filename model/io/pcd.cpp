@@ -17,6 +17,8 @@ using nlohmann::json;
 // PCL lives in libspatiallidar_pcd.so (pcd_pcl.cpp), loaded the first time a .pcd is read.
 std::vector<LidarPoint> read_pcd_points(const std::string& path) {
   if (!fs::is_regular_file(path)) throw DataError(path + ": scan file missing");
+  const PcdHeader header = read_pcd_header(path);  // before PCL sees the file
+  if (header.points == 0) throw DataError(path + ": the PCD file holds no points (POINTS 0)");
   using ReadFn = int(const char*, std::vector<LidarPoint>*, std::string*);
   static ReadFn* const read = reinterpret_cast<ReadFn*>(
       module_symbol("libspatiallidar_pcd.so", "PCD scans through PCL", "sl_pcd_read_points"));

@@ -26,8 +26,11 @@ std::vector<LidarPoint> read_points(const std::string& path) {
   if (rc < 0) throw DataError(path + ": unreadable PCD file (PCL PCDReader error " + std::to_string(rc) + ")");
   std::vector<LidarPoint> pts;
   pts.reserve(cloud.size());
+  const bool organized = cloud.height > 1;
   for (size_t i = 0; i < cloud.size(); ++i) {
     const pcl::PointXYZI& p = cloud[i];
+    // In an organized cloud a NaN position is a beam without a return: no point.
+    if (organized && (std::isnan(p.x) || std::isnan(p.y) || std::isnan(p.z))) continue;
     const float v[4] = {p.x, p.y, p.z, p.intensity};
     static const char* const kFields[] = {"x", "y", "z", "intensity"};
     for (int k = 0; k < 4; ++k)

@@ -132,10 +132,64 @@ TEST(PcdTest, BadInputs) {
   EXPECT_TRUE(has("cls.boxes.json: record #0", "field 'class'"));
   EXPECT_TRUE(has("spaceship", "cls skipped"));
   EXPECT_TRUE(has("yaw.boxes.json: record #0 (token t7): field 'yaw'", "field missing"));
-  EXPECT_TRUE(has("trunc.pcd", "unreadable PCD"));
+  EXPECT_TRUE(has("trunc.pcd", "truncated"));
   EXPECT_TRUE(has("nan.pcd: point 2", "field 'y'"));
   TempDir empty;
   EXPECT_THROW(load(empty.path()), DataError);
+}
+
+// What PCL would crash on, misread or allocate without bound is refused by the header check,
+// naming the file and, where one is at fault, the header line.
+TEST(PcdTest, HeaderCheckRefusesWhatPclWouldMisread) {
+  auto refusal = [](const std::string& bytes) -> std::string {
+    try {
+      model::io::parse_pcd_header(bytes, bytes.size(), "s.pcd");
+    } catch (const DataError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  auto expect_refused = [&](const std::string& bytes, const char* why) {
+    const std::string msg = refusal(bytes);
+    EXPECT_EQ(msg.rfind("s.pcd: ", 0), 0u) << msg;
+    EXPECT_NE(msg.find(why), std::string::npos) << msg;
+  };
+  const auto pts = some_points();
+  EXPECT_EQ(refusal(binary_pcd(pts, pts.size())), "");
+  expect_refused("", "empty file");
+  expect_refused("\x89PNG\r\n\x1a\n garbage", "header line 1");
+  expect_refused(std::string(200, 'x'), "unknown keyword");
+  expect_refused(pcd_header("x y z", "8 8 8", "F F F", "1 1 1", 1, "binary") + std::string(24, '\0'),
+                 "field 'x' is TYPE F SIZE 8");
+  expect_refused(pcd_header("x y", "4 4", "F F", "1 1", 1, "ascii") + "1 2\n", "lacks 'z'");
+  expect_refused(pcd_header("x y z", "4 4", "F F F", "1 1 1", 1, "ascii"), "SIZE has 2 values for 3 FIELDS");
+  expect_refused(binary_pcd(pts, 2), "truncated");
+  expect_refused(pcd_header("x y z", "4 4 4", "F F F", "1 1 1", 9999999, "binary"), "truncated");
+  expect_refused(pcd_header("x y z", "4 4 4", "F F F", "1 1 1", 99999999, "binary"), "MiB of points");
+  expect_refused(pcd_header("x y z", "4 4 4", "F F F", "1 1 1", 5, "ascii") + "1 2 3\n", "truncated");
+  std::string mismatch = pcd_header("x y z", "4 4 4", "F F F", "1 1 1", 2, "ascii") + "1 2 3\n4 5 6\n";
+  mismatch.replace(mismatch.find("POINTS 2"), 8, "POINTS 3");
+  expect_refused(mismatch, "is not WIDTH x HEIGHT");
+  std::string packed = pcd_header("x y z", "4 4 4", "F F F", "1 1 1", 4, "binary_compressed");
+  const uint32_t sizes[2] = {1u << 30, 48};
+  packed.append(reinterpret_cast<const char*>(sizes), sizeof sizes);
+  expect_refused(packed, "truncated");
+  expect_refused(pcd_header("x y z", "4 4 4", "F F F", "1 1 1", 1, "json") + "{}", "DATA must be");
+}
+
+TEST(PcdTest, OrganizedCloudDropsNanPointsAsMissingReturns) {
+  TempDir dir;
+  std::string s = pcd_header("x y z intensity", "4 4 4 4", "F F F F", "1 1 1 1", 4, "binary");
+  s.replace(s.find("WIDTH 4\nHEIGHT 1"), 16, "WIDTH 2\nHEIGHT 2");
+  const float nan = std::nanf("");
+  const float v[4][4] = {{1, 2, 3, 4}, {nan, nan, nan, 0}, {5, 6, 7, 8}, {9, nan, 1, 1}};
+  s.append(reinterpret_cast<const char*>(v), sizeof v);
+  write_bytes(dir.path() / "org.pcd", s);
+  model::Dataset ds = load(dir.path());
+  ASSERT_EQ(ds.keyframes.size(), 1u) << (ds.problems.empty() ? "" : ds.problems[0]);
+  model::load_points(ds.keyframes[0]);
+  ASSERT_EQ(ds.keyframes[0].points.size(), 2u);
+  EXPECT_EQ(ds.keyframes[0].points[1].x, 5.0f);
 }
 
 TEST(PcdTest, BoxesJsonParserRejectsGarbage) {
