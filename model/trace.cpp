@@ -1,143 +1,363 @@
-#include "model/trace.h"
-
-#include <nlohmann/json.hpp>
-
-#include <stdexcept>
+// Trace writer, format 2 (docs/traces.md): self-contained records or scan blocks plus question
+// records. JSON is written by hand so that every float prints as the shortest decimal that
+// reads back to the same float32, which keeps a val-sized traces file small and exact.
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "model/json_util.h"
+#include "model/trace.h"
 
 namespace model {
 
-using ordered = nlohmann::ordered_json;
-using nlohmann::json;
+bool operator==(const TraceHop& a, const TraceHop& b) {
+  return a.role == b.role && a.top_index == b.top_index && a.top_alpha == b.top_alpha && a.j_star == b.j_star &&
+         a.p_hat == b.p_hat;
+}
+
+static bool same_prl(const std::optional<PrlParams>& a, const std::optional<PrlParams>& b) {
+  if (a.has_value() != b.has_value()) return false;
+  return !a || (a->r_agg == b->r_agg && a->r_nms == b->r_nms && a->M == b->M);
+}
+
+static bool same_proposal(const TraceProposal& a, const TraceProposal& b) {
+  return a.o == b.o && a.p == b.p && a.s == b.s && a.alpha == b.alpha && a.members == b.members;
+}
+
+bool operator==(const Trace& a, const Trace& b) {
+  if (a.proposals.size() != b.proposals.size()) return false;
+  for (size_t j = 0; j < a.proposals.size(); ++j)
+    if (!same_proposal(a.proposals[j], b.proposals[j])) return false;
+  return a.qa_id == b.qa_id && a.model == b.model && a.variant == b.variant && a.answer_text == b.answer_text &&
+         a.pred_class == b.pred_class && a.pred_xy == b.pred_xy && a.token_c == b.token_c && a.token_a == b.token_a &&
+         a.j_star == b.j_star && a.p_coarse == b.p_coarse && a.beta_index == b.beta_index && a.beta == b.beta &&
+         a.fallback == b.fallback && a.encoder_ms == b.encoder_ms && a.lm_ms == b.lm_ms && a.prl_ms == b.prl_ms &&
+         a.sample_token == b.sample_token && same_prl(a.prl, b.prl) && a.hops == b.hops;
+}
 
 namespace {
 
-ordered xy_json(const Vec2f& v) { return ordered{v[0], v[1]}; }
+// Appends JSON values to one string. Non-finite numbers become null, which every reader
+// reports as "expected a finite number": a model that produced NaN is told so by check-traces.
+struct Out {
+  std::string& s;
 
-[[noreturn]] void bad(const std::string& where, const std::string& field, const std::string& expected) {
-  throw std::runtime_error(where + ": trace field '" + field + "': expected " + expected);
+  void raw(const char* t) { s += t; }
+  void key(const char* k) {
+    if (!s.empty() && s.back() != '{' && s.back() != '[') s += ',';
+    s += '"';
+    s += k;
+    s += "\":";
+  }
+  void sep() {
+    if (s.back() != '[' && s.back() != '{') s += ',';
+  }
+  void num(float v) {
+    if (!std::isfinite(v)) { s += "null"; return; }
+    char b[32];
+    auto r = std::to_chars(b, b + sizeof b, v);  // shortest round trip
+    s.append(b, r.ptr);
+  }
+  void num(double v) {
+    if (!std::isfinite(v)) { s += "null"; return; }
+    char b[32];
+    auto r = std::to_chars(b, b + sizeof b, v);
+    s.append(b, r.ptr);
+  }
+  void num(int v) { s += std::to_string(v); }
+  void str(const std::string& v) {
+    s += '"';
+    for (unsigned char ch : v) {
+      if (ch == '"') s += "\\\"";
+      else if (ch == '\\') s += "\\\\";
+      else if (ch < 0x20) {
+        char b[8];
+        std::snprintf(b, sizeof b, "\\u%04x", ch);
+        s += b;
+      } else {
+        s += static_cast<char>(ch);
+      }
+    }
+    s += '"';
+  }
+  void xy(const Vec2f& v) {
+    s += '[';
+    num(v[0]);
+    s += ',';
+    num(v[1]);
+    s += ']';
+  }
+  void opt_xy(const std::optional<Vec2f>& v) {
+    if (v) xy(*v);
+    else s += "null";
+  }
+  template <class T>
+  void list(const std::vector<T>& v) {
+    s += '[';
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (i) s += ',';
+      num(v[i]);
+    }
+    s += ']';
+  }
+  void xy_list(const std::vector<Vec2f>& v) {
+    s += '[';
+    for (size_t i = 0; i < v.size(); ++i) {
+      if (i) s += ',';
+      xy(v[i]);
+    }
+    s += ']';
+  }
+};
+
+void write_prl(Out& o, const PrlParams& p) {
+  o.key("prl");
+  o.raw("{");
+  o.key("r_agg");
+  o.num(p.r_agg);
+  o.key("r_nms");
+  o.num(p.r_nms);
+  o.key("M");
+  o.num(p.M);
+  o.raw("}");
 }
 
-Vec2f get_xy(const json& j, const std::string& field, const std::string& where) {
-  if (!j.is_array() || j.size() < 2 || !j[0].is_number() || !j[1].is_number()) bad(where, field, "[x, y] numbers");
-  return {j[0].get<float>(), j[1].get<float>()};
+void write_tokens(Out& o, const Trace& t) {
+  o.key("tokens");
+  o.raw("{");
+  o.key("c");
+  o.xy_list(t.token_c);
+  o.key("a");
+  o.list(t.token_a);
+  o.raw("}");
 }
 
-const json& need(const json& j, const char* field, const std::string& where) {
-  auto it = j.find(field);
-  if (it == j.end()) bad(where, field, "present");
-  return *it;
+// The head shared by both record forms: which query, which model, what it answered.
+void write_head(Out& o, const Trace& t) {
+  o.key("format");
+  o.num(kTraceFormat);
+  o.key("qa_id");
+  o.str(t.qa_id);
 }
 
-std::string get_string(const json& j, const char* field, const std::string& where) {
-  const json& v = need(j, field, where);
-  if (!v.is_string()) bad(where, field, "a string");
-  return v.get<std::string>();
+void write_answer(Out& o, const Trace& t) {
+  o.key("model");
+  o.str(t.model);
+  o.key("variant");
+  o.str(t.variant);
+  o.key("answer_text");
+  o.str(t.answer_text);
+  o.key("pred_class");
+  if (t.pred_class) o.str(*t.pred_class);
+  else o.raw("null");
+  o.key("pred_xy");
+  o.opt_xy(t.pred_xy);
+}
+
+// What follows the proposals in both forms: j*, p~, beta over N_ref, hops, timing.
+void write_tail(Out& o, const Trace& t) {
+  o.key("j_star");
+  o.num(t.j_star);
+  o.key("p_coarse");
+  o.opt_xy(t.p_coarse);
+  o.key("beta");
+  o.raw("{");
+  o.key("index");
+  o.list(t.beta_index);
+  o.key("beta");
+  o.list(t.beta);
+  o.raw("}");
+  o.key("fallback");
+  o.raw(t.fallback ? "true" : "false");
+  if (!t.hops.empty()) {
+    o.key("hops");
+    o.raw("[");
+    for (const auto& h : t.hops) {
+      o.sep();
+      o.raw("{");
+      o.key("role");
+      o.str(h.role);
+      o.key("top");
+      o.raw("{");
+      o.key("index");
+      o.list(h.top_index);
+      o.key("alpha");
+      o.list(h.top_alpha);
+      o.raw("}");
+      o.key("j_star");
+      o.num(h.j_star);
+      o.key("p_hat");
+      o.opt_xy(h.p_hat);
+      o.raw("}");
+    }
+    o.raw("]");
+  }
+  o.key("timing_ms");
+  o.raw("{");
+  o.key("encoder");
+  o.num(t.encoder_ms);
+  o.key("lm");
+  o.num(t.lm_ms);
+  o.key("prl");
+  o.num(t.prl_ms);
+  o.raw("}");
+}
+
+void write_scan_block(Out& o, const std::string& id, const Trace& geometry, const Trace& tokens) {
+  o.raw("{");
+  o.key("format");
+  o.num(kTraceFormat);
+  o.key("kind");
+  o.str("scan");
+  o.key("id");
+  o.str(id);
+  o.key("sample_token");
+  o.str(tokens.sample_token);
+  if (tokens.prl) write_prl(o, *tokens.prl);
+  write_tokens(o, tokens);
+  o.key("proposals");
+  o.raw("{");
+  std::vector<Vec2f> seeds, centres;
+  std::vector<int> members;
+  for (const auto& p : geometry.proposals) {
+    seeds.push_back(p.o);
+    centres.push_back(p.p);
+    members.push_back(p.members);
+  }
+  o.key("o");
+  o.xy_list(seeds);
+  o.key("p");
+  o.xy_list(centres);
+  o.key("members");
+  o.list(members);
+  o.raw("}}\n");
+}
+
+void write_question(Out& o, const std::string& block_id, const Trace& t) {
+  o.raw("{");
+  write_head(o, t);
+  o.key("scan");
+  o.str(block_id);
+  write_answer(o, t);
+  if (!t.proposals.empty()) {
+    std::vector<float> s, alpha;
+    for (const auto& p : t.proposals) {
+      s.push_back(p.s);
+      alpha.push_back(p.alpha);
+    }
+    o.key("scores");
+    o.raw("{");
+    o.key("s");
+    o.list(s);
+    o.key("alpha");
+    o.list(alpha);
+    o.raw("}");
+  }
+  write_tail(o, t);
+  o.raw("}\n");
+}
+
+bool same_geometry(const std::vector<TraceProposal>& a, const std::vector<TraceProposal>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t j = 0; j < a.size(); ++j)
+    if (a[j].o != b[j].o || a[j].p != b[j].p || a[j].members != b[j].members) return false;
+  return true;
+}
+
+// Whether `t` can share the scan block of `first` (and of the pending traces' geometry `g`).
+bool same_scan(const Trace& first, const Trace* g, const Trace& t) {
+  if (t.sample_token.empty() || t.sample_token != first.sample_token) return false;
+  if (t.token_c != first.token_c || t.token_a != first.token_a || !same_prl(t.prl, first.prl)) return false;
+  return t.proposals.empty() || !g || same_geometry(g->proposals, t.proposals);
 }
 
 }  // namespace
 
 std::string trace_to_json_line(const Trace& t) {
-  ordered j;
-  j["qa_id"] = t.qa_id;
-  j["model"] = t.model;
-  j["variant"] = t.variant;
-  j["answer_text"] = t.answer_text;
-  j["pred_class"] = t.pred_class ? ordered(*t.pred_class) : ordered(nullptr);
-  j["pred_xy"] = t.pred_xy ? xy_json(*t.pred_xy) : ordered(nullptr);
-  ordered c = ordered::array();
-  for (const auto& p : t.token_c) c.push_back(xy_json(p));
-  j["tokens"] = ordered{{"c", c}, {"a", t.token_a}};
-  ordered props = ordered::array();
-  for (const auto& p : t.proposals)
-    props.push_back(ordered{{"o", xy_json(p.o)}, {"p", xy_json(p.p)}, {"s", p.s}, {"alpha", p.alpha}, {"members", p.members}});
-  j["proposals"] = props;
-  j["j_star"] = t.j_star;
-  j["p_coarse"] = t.p_coarse ? xy_json(*t.p_coarse) : ordered(nullptr);
-  j["beta"] = ordered{{"index", t.beta_index}, {"beta", t.beta}};
-  j["fallback"] = t.fallback;
-  j["timing_ms"] = ordered{{"encoder", t.encoder_ms}, {"lm", t.lm_ms}, {"prl", t.prl_ms}};
-  return j.dump();
+  std::string s;
+  Out o{s};
+  o.raw("{");
+  write_head(o, t);
+  if (!t.sample_token.empty()) {
+    o.key("sample_token");
+    o.str(t.sample_token);
+  }
+  write_answer(o, t);
+  if (t.prl) write_prl(o, *t.prl);
+  write_tokens(o, t);
+  o.key("proposals");
+  o.raw("[");
+  for (const auto& p : t.proposals) {
+    o.sep();
+    o.raw("{");
+    o.key("o");
+    o.xy(p.o);
+    o.key("p");
+    o.xy(p.p);
+    o.key("s");
+    o.num(p.s);
+    o.key("alpha");
+    o.num(p.alpha);
+    o.key("members");
+    o.num(p.members);
+    o.raw("}");
+  }
+  o.raw("]");
+  write_tail(o, t);
+  o.raw("}");
+  return s;
 }
 
-Trace trace_from_json_line(const std::string& line, const std::string& where) {
-  json j;
-  try {
-    j = json::parse(line);
-  } catch (const json::parse_error& e) {
-    throw std::runtime_error(where + ": not valid JSON (" + e.what() + ")");
+void TraceWriter::add(const Trace& t) {
+  if (layout_ == TraceLayout::per_question || t.sample_token.empty()) {
+    flush_scan();
+    text_ += trace_to_json_line(t);
+    text_ += '\n';
+    return;
   }
-  if (!j.is_object()) throw std::runtime_error(where + ": expected a JSON object");
-  Trace t;
-  t.qa_id = get_string(j, "qa_id", where);
-  const std::string at = where + " (qa_id " + t.qa_id + ")";
-  t.model = get_string(j, "model", at);
-  t.variant = get_string(j, "variant", at);
-  t.answer_text = get_string(j, "answer_text", at);
-  if (auto it = j.find("pred_class"); it != j.end() && !it->is_null()) {
-    if (!it->is_string()) bad(at, "pred_class", "a string or null");
-    t.pred_class = it->get<std::string>();
+  if (!pending_.empty()) {
+    const Trace* g = nullptr;
+    for (const auto& p : pending_)
+      if (!p.proposals.empty()) { g = &p; break; }
+    if (!same_scan(pending_.front(), g, t)) flush_scan();
   }
-  if (auto it = j.find("pred_xy"); it != j.end() && !it->is_null()) t.pred_xy = get_xy(*it, "pred_xy", at);
-  const json& tokens = need(j, "tokens", at);
-  const json& c = need(tokens, "c", at);
-  const json& a = need(tokens, "a", at);
-  if (!c.is_array() || !a.is_array()) bad(at, "tokens", "arrays c and a");
-  if (c.size() != a.size()) bad(at, "tokens", "c and a of the same length (" + std::to_string(c.size()) + " vs " + std::to_string(a.size()) + ")");
-  t.token_c.reserve(c.size());
-  for (const auto& p : c) t.token_c.push_back(get_xy(p, "tokens.c", at));
-  for (const auto& v : a) {
-    if (!v.is_number()) bad(at, "tokens.a", "numbers");
-    t.token_a.push_back(v.get<float>());
-  }
-  const json& props = need(j, "proposals", at);
-  if (!props.is_array()) bad(at, "proposals", "an array");
-  for (const auto& p : props) {
-    TraceProposal tp;
-    tp.o = get_xy(need(p, "o", at), "proposals.o", at);
-    tp.p = get_xy(need(p, "p", at), "proposals.p", at);
-    tp.s = need(p, "s", at).get<float>();
-    tp.alpha = need(p, "alpha", at).get<float>();
-    tp.members = need(p, "members", at).get<int>();
-    t.proposals.push_back(tp);
-  }
-  t.j_star = need(j, "j_star", at).get<int>();
-  if (t.j_star >= static_cast<int>(t.proposals.size()))
-    bad(at, "j_star", "an index into proposals (< " + std::to_string(t.proposals.size()) + ")");
-  if (auto it = j.find("p_coarse"); it != j.end() && !it->is_null()) t.p_coarse = get_xy(*it, "p_coarse", at);
-  const json& beta = need(j, "beta", at);
-  t.beta_index = need(beta, "index", at).get<std::vector<int>>();
-  t.beta = need(beta, "beta", at).get<std::vector<float>>();
-  if (t.beta_index.size() != t.beta.size()) bad(at, "beta", "index and beta of the same length");
-  for (int i : t.beta_index)
-    if (i < 0 || i >= static_cast<int>(t.token_c.size())) bad(at, "beta.index", "indices into tokens");
-  t.fallback = need(j, "fallback", at).get<bool>();
-  if (auto it = j.find("timing_ms"); it != j.end() && it->is_object()) {
-    t.encoder_ms = it->value("encoder", 0.0);
-    t.lm_ms = it->value("lm", 0.0);
-    t.prl_ms = it->value("prl", 0.0);
-  }
-  return t;
+  pending_.push_back(t);
 }
 
-std::vector<Trace> read_traces_jsonl(const std::string& path) {
-  std::vector<Trace> out;
-  auto lines = read_lines(path);
-  for (size_t i = 0; i < lines.size(); ++i) {
-    if (lines[i].find_first_not_of(" \t\r") == std::string::npos) continue;
-    out.push_back(trace_from_json_line(lines[i], path + ":" + std::to_string(i + 1)));
-  }
-  return out;
+void TraceWriter::flush_scan() {
+  if (pending_.empty()) return;
+  const Trace& first = pending_.front();
+  const Trace* g = &first;
+  for (const auto& p : pending_)
+    if (!p.proposals.empty()) { g = &p; break; }
+  // Block ids are the sample token, suffixed where the same scan comes again with other data
+  // (another model's tokens in a concatenated file).
+  std::string id = first.sample_token;
+  int n = 1;
+  while (used_ids_.count(id)) id = first.sample_token + "#" + std::to_string(++n);
+  used_ids_.insert(id);
+  Out o{text_};
+  write_scan_block(o, id, *g, first);
+  for (const auto& t : pending_) write_question(o, id, t);
+  pending_.clear();
 }
 
-void write_traces_jsonl(const std::string& path, const std::vector<Trace>& traces) {
-  std::string content;
-  for (const auto& t : traces) {
-    content += trace_to_json_line(t);
-    content += '\n';
-  }
-  write_file_atomically(path, content);
+const std::string& TraceWriter::text() {
+  flush_scan();
+  return text_;
+}
+
+void TraceWriter::finish(const std::string& path) { write_file_atomically(path, text()); }
+
+std::string traces_to_jsonl(const std::vector<Trace>& traces, TraceLayout layout) {
+  TraceWriter w(layout);
+  for (const auto& t : traces) w.add(t);
+  return w.text();
+}
+
+void write_traces_jsonl(const std::string& path, const std::vector<Trace>& traces, TraceLayout layout) {
+  write_file_atomically(path, traces_to_jsonl(traces, layout));
 }
 
 }  // namespace model

@@ -87,6 +87,8 @@ Trace InferenceSession::answer(const std::string& question, const std::string& q
   tr.model = model_name();
   tr.variant = variant_name(m.cfg.variant);
   tr.encoder_ms = m.encoder_ms;
+  tr.sample_token = m.sample_token;
+  if (variant_uses_prl(m.cfg.variant)) tr.prl = PrlParams{m.cfg.r_agg, m.cfg.r_nms, m.cfg.M};
   const auto t_lm = std::chrono::steady_clock::now();
   std::vector<int> gen;
   int loc_pos = -1;

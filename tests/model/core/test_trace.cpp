@@ -1,5 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <cstring>
+#include <random>
+
 #include "model/trace.h"
 
 namespace {
@@ -22,6 +26,79 @@ model::Trace small_trace() {
   return t;
 }
 
+// A scan with random tokens and proposals, and `n` questions on it with random scores;
+// the first question is one without PRL (no proposals), as object identification is.
+std::vector<model::Trace> scan_traces(const std::string& token, int n, std::mt19937& rng) {
+  std::uniform_real_distribution<float> xy(-54, 54), unit(0, 1), score(-20, 20);
+  model::Trace base;
+  base.model = "m.ckpt";
+  base.variant = "prl_keype";
+  base.sample_token = token;
+  base.prl = model::PrlParams{2.5f, 2.0f, 8};
+  for (int i = 0; i < 40; ++i) {
+    base.token_c.push_back({xy(rng), xy(rng)});
+    base.token_a.push_back(score(rng));
+  }
+  std::vector<model::TraceProposal> geometry;
+  for (int j = 0; j < 8; ++j) geometry.push_back({{xy(rng), xy(rng)}, {xy(rng), xy(rng)}, 0, 0, 1 + j});
+  std::vector<model::Trace> out;
+  for (int q = 0; q < n; ++q) {
+    model::Trace t = base;
+    t.qa_id = token + "/q" + std::to_string(q);
+    t.encoder_ms = 90.125;
+    t.lm_ms = unit(rng) * 3;
+    if (q == 0) {
+      t.answer_text = "car";
+      t.pred_class = "car";
+      out.push_back(t);
+      continue;
+    }
+    t.answer_text = "car <loc>";
+    t.pred_class = "car";
+    t.proposals = geometry;
+    for (auto& p : t.proposals) {
+      p.s = score(rng);
+      p.alpha = unit(rng) * 1e-3f;
+    }
+    t.j_star = q % 8;
+    t.p_coarse = model::Vec2f{xy(rng), xy(rng)};
+    t.pred_xy = model::Vec2f{xy(rng), xy(rng)};
+    t.beta_index = {1, 5, 7};
+    t.beta = {0.2f, 0.3f, 0.5f};
+    t.prl_ms = 0.25;
+    if (q == 2) {
+      t.hops.push_back({"reference", {3, 1}, {0.6f, 0.3f}, 3, model::Vec2f{xy(rng), xy(rng)}});
+      t.hops.push_back({"target", {2}, {0.9f}, 2, std::nullopt});
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+std::vector<model::Trace> mixed_set() {
+  std::mt19937 rng(7);
+  auto a = scan_traces("scanA", 4, rng);
+  auto b = scan_traces("scanB", 3, rng);
+  a.insert(a.end(), b.begin(), b.end());
+  a.push_back(small_trace());  // no sample token: written self-contained
+  return a;
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    model::read_traces_text(text, "t.jsonl");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+size_t count(const std::string& s, const std::string& what) {
+  size_t n = 0;
+  for (size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
 }  // namespace
 
 TEST(Trace, RoundTrip) {
@@ -36,6 +113,7 @@ TEST(Trace, RoundTrip) {
   EXPECT_EQ(back.proposals[0].members, 2);
   EXPECT_EQ(back.beta_index, t.beta_index);
   EXPECT_DOUBLE_EQ(back.lm_ms, 3.5);
+  EXPECT_TRUE(back == t);
 }
 
 TEST(Trace, InconsistentRecordsAreRefused) {
@@ -48,4 +126,145 @@ TEST(Trace, InconsistentRecordsAreRefused) {
   t = small_trace();
   t.j_star = 5;
   EXPECT_THROW(model::trace_from_json_line(model::trace_to_json_line(t), "x"), std::runtime_error);
+}
+
+TEST(Trace, ScanBlocksExpandLosslesslyIntoPerQuestionRecords) {
+  const auto traces = mixed_set();
+  const std::string blocks = model::traces_to_jsonl(traces, model::TraceLayout::scan_blocks);
+  const std::string flat = model::traces_to_jsonl(traces, model::TraceLayout::per_question);
+  // One block per scan, the tokens written once per scan, the self-contained record apart.
+  EXPECT_EQ(count(blocks, "\"kind\":\"scan\""), 2u);
+  EXPECT_EQ(count(blocks, "\"tokens\""), 3u);
+  EXPECT_EQ(count(flat, "\"tokens\""), traces.size());
+  EXPECT_LT(blocks.size() * 2, flat.size());
+
+  const auto from_blocks = model::read_traces_text(blocks, "blocks.jsonl");
+  const auto from_flat = model::read_traces_text(flat, "flat.jsonl");
+  ASSERT_EQ(from_blocks.size(), traces.size());
+  ASSERT_EQ(from_flat.size(), traces.size());
+  for (size_t i = 0; i < traces.size(); ++i) {
+    EXPECT_TRUE(from_blocks[i] == traces[i]) << "record " << i << " (scan blocks)";
+    EXPECT_TRUE(from_flat[i] == traces[i]) << "record " << i << " (per question)";
+  }
+  // Expanding the block file gives the per-question file byte for byte, and back.
+  EXPECT_EQ(model::traces_to_jsonl(from_blocks, model::TraceLayout::per_question), flat);
+  EXPECT_EQ(model::traces_to_jsonl(from_flat, model::TraceLayout::scan_blocks), blocks);
+  // The hops and PRL parameters survive both forms.
+  ASSERT_EQ(from_blocks[2].hops.size(), 2u);
+  EXPECT_EQ(from_blocks[2].hops[0].role, "reference");
+  EXPECT_FALSE(from_blocks[2].hops[1].p_hat.has_value());
+  ASSERT_TRUE(from_blocks[0].prl.has_value());
+  EXPECT_EQ(from_blocks[0].prl->M, 8);
+}
+
+TEST(Trace, ScanComingBackWithOtherTokensGetsItsOwnBlock) {
+  std::mt19937 rng(3);
+  auto a = scan_traces("s", 2, rng);
+  auto b = scan_traces("s", 2, rng);  // same token, another model's tokens
+  a.insert(a.end(), b.begin(), b.end());
+  const std::string text = model::traces_to_jsonl(a);
+  EXPECT_EQ(count(text, "\"kind\":\"scan\""), 2u);
+  EXPECT_NE(text.find("\"id\":\"s#2\""), std::string::npos);
+  const auto back = model::read_traces_text(text, "x");
+  ASSERT_EQ(back.size(), 4u);
+  EXPECT_TRUE(back[3] == a[3]);
+  EXPECT_EQ(back[3].sample_token, "s");
+}
+
+TEST(Trace, FloatsPrintAsShortestFloat32RoundTrip) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<uint32_t> bits;
+  model::Trace t = small_trace();
+  t.token_c.clear();
+  t.token_a.clear();
+  while (t.token_a.size() < 20000) {
+    const uint32_t b = bits(rng);
+    float f;
+    std::memcpy(&f, &b, 4);
+    if (!std::isfinite(f)) continue;
+    t.token_a.push_back(f);
+    t.token_c.push_back({std::fmod(f, 1e4f), 0.1f});
+  }
+  t.beta_index = {0, 1};
+  const std::string line = model::trace_to_json_line(t);
+  const auto back = model::trace_from_json_line(line, "mem");
+  ASSERT_EQ(back.token_a.size(), t.token_a.size());
+  for (size_t i = 0; i < t.token_a.size(); ++i) {
+    ASSERT_EQ(std::memcmp(&back.token_a[i], &t.token_a[i], 4), 0) << t.token_a[i];
+    ASSERT_EQ(back.token_c[i][0], t.token_c[i][0]);
+  }
+  EXPECT_NE(line.find("\"p\":[1.2,1.1],\"s\":3,\"alpha\":0.9,"), std::string::npos) << "short decimals stay short";
+  EXPECT_EQ(line.find("0.10000000"), std::string::npos);
+}
+
+TEST(Trace, Format1RecordsReadAsBefore) {
+  const std::string v1 =
+      R"({"qa_id":"q1","model":"m","variant":"prl","answer_text":"<loc>","pred_class":null,"pred_xy":[1.0,2.0],)"
+      R"("tokens":{"c":[[0.0,0.0],[1.0,1.0]],"a":[0.5,0.25]},)"
+      R"("proposals":[{"o":[0.0,0.0],"p":[0.5,0.5],"s":1.5,"alpha":1.0,"members":2}],)"
+      R"("j_star":0,"p_coarse":[0.5,0.5],"beta":{"index":[0,1],"beta":[0.5,0.5]},"fallback":false,)"
+      R"("timing_ms":{"encoder":1.0,"lm":2.0,"prl":0.5}})";
+  const auto t = model::read_traces_text(v1 + "\n", "v1.jsonl");
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].qa_id, "q1");
+  EXPECT_FALSE(t[0].prl.has_value());
+  EXPECT_TRUE(t[0].hops.empty());
+  EXPECT_TRUE(t[0].sample_token.empty());
+  EXPECT_EQ(t[0].proposals[0].members, 2);
+  EXPECT_DOUBLE_EQ(t[0].prl_ms, 0.5);
+}
+
+TEST(Trace, ErrorsNameFileLineAndField) {
+  const std::string good = model::trace_to_json_line(small_trace());
+  auto with = [&](const std::string& from, const std::string& to) {
+    std::string s = good;
+    const size_t p = s.find(from);
+    EXPECT_NE(p, std::string::npos) << from;
+    if (p != std::string::npos) s.replace(p, from.size(), to);
+    return "\n" + s + "\n";  // on line 2
+  };
+  EXPECT_EQ(error_of(with("\"format\":2", "\"format\":3")).rfind("t.jsonl:2: format: ", 0), 0u);
+  EXPECT_NE(error_of(with("\"format\":2", "\"format\":3")).find("this is format 3"), std::string::npos);
+  EXPECT_EQ(error_of(with("\"a\":[0.1,", "\"a\":[null,")), "t.jsonl:2: tokens.a[0]: a finite number, got null");
+  EXPECT_EQ(error_of(with("\"index\":[0,1]", "\"index\":[0,3]")),
+            "t.jsonl:2: beta.index[1]: an integer in [0, 2], got 3");
+  EXPECT_EQ(error_of(with("\"beta\":[0.25,0.75]", "\"beta\":[0.25]")),
+            "t.jsonl:2: beta.beta: as many entries as beta.index (2), got 1");
+  EXPECT_EQ(error_of(with("\"model\":\"ckpt\",", "")), "t.jsonl:2: model: present (a required field)");
+  EXPECT_EQ(error_of(with("\"j_star\":0", "\"j_star\":\"0\"")), "t.jsonl:2: j_star: an integer, got a string");
+  EXPECT_EQ(error_of(with("\"alpha\":0.9", "\"alpha\":1.5")),
+            "t.jsonl:2: proposals[0].alpha: a number in [0, 1], got 1.5");
+  EXPECT_EQ(error_of(with("\"members\":2", "\"members\":9")),
+            "t.jsonl:2: proposals[0].members: an integer in [0, 3], got 9");
+  EXPECT_EQ(error_of(with("\"pred_xy\":[1.5,2.5]", "\"pred_xy\":[1.5]")),
+            "t.jsonl:2: pred_xy: [x, y] in metres, got 1 values");
+  EXPECT_EQ(error_of("{\"format\":2,\"qa_id\":\"x\" \n").rfind("t.jsonl:1: record: valid JSON (", 0), 0u);
+}
+
+TEST(Trace, EveryProblemOfAFileIsListed) {
+  std::mt19937 rng(5);
+  const std::string blocks = model::traces_to_jsonl(scan_traces("S", 3, rng));
+  std::string bad = blocks;
+  // Break the second question's scores and refer the third to a block that does not exist.
+  const size_t q2 = bad.find("\"scores\":{\"s\":[");
+  bad.replace(q2, 15, "\"scores\":{\"s\":[1e999,");
+  const size_t last = bad.rfind("\"scan\":\"S\"");
+  bad.replace(last, 10, "\"scan\":\"T\"");
+  const auto r = model::check_traces_text(bad, "b.jsonl");
+  ASSERT_EQ(r.problems.size(), 2u);
+  EXPECT_EQ(r.problems[0].where, "b.jsonl:3");
+  EXPECT_EQ(r.problems[0].field, "record");  // 1e999 is not a JSON number nlohmann accepts
+  EXPECT_EQ(r.problems[1].where, "b.jsonl:4");
+  EXPECT_EQ(r.problems[1].field, "scan");
+  EXPECT_EQ(r.traces.size(), 1u);
+  // A broken array reports its first entries, then a count of the rest.
+  std::string nan_tokens = blocks;
+  for (int k = 0; k < 6; ++k) nan_tokens.replace(nan_tokens.find("\"a\":[") + 5, 0, "null,");
+  const auto r2 = model::check_traces_text(nan_tokens, "n.jsonl");
+  // 3 entries, the count, the length against c, and each of the 3 questions' block reference.
+  ASSERT_EQ(r2.problems.size(), 8u);
+  EXPECT_EQ(r2.problems[0].message(), "n.jsonl:1: tokens.a[0]: a finite number, got null");
+  EXPECT_EQ(r2.problems[3].message(), "n.jsonl:1: tokens.a: 3 more entries with problems like the ones above");
+  EXPECT_EQ(r2.problems[4].field, "tokens.a");
+  EXPECT_EQ(r2.problems[5].message(), "n.jsonl:2: scan: a valid scan block, block 'S' (line 1) has problems");
 }
