@@ -51,7 +51,7 @@ std::optional<std::string> mark_non_finite(const std::string& line) {
     for (const char* word : {"-Infinity", "Infinity", "NaN"}) {
       const size_t n = std::strlen(word);
       if (line.compare(i, n, word) == 0) {
-        out += std::string("\"") + kNonFiniteMark + word + "\"";
+        out += std::string("\"\\u0001") + word + "\"";  // kNonFiniteMark, escaped as JSON wants
         i += n - 1;
         hit = changed = true;
         break;

@@ -226,6 +226,9 @@ TEST(Trace, ErrorsNameFileLineAndField) {
   EXPECT_EQ(error_of(with("\"format\":2", "\"format\":3")).rfind("t.jsonl:2: format: ", 0), 0u);
   EXPECT_NE(error_of(with("\"format\":2", "\"format\":3")).find("this is format 3"), std::string::npos);
   EXPECT_EQ(error_of(with("\"a\":[0.1,", "\"a\":[null,")), "t.jsonl:2: tokens.a[0]: a finite number, got null");
+  EXPECT_EQ(error_of(with("\"a\":[0.1,", "\"a\":[NaN,")), "t.jsonl:2: tokens.a[0]: a finite number, got NaN");
+  EXPECT_EQ(error_of(with("\"s\":3,", "\"s\":-Infinity,")), "t.jsonl:2: proposals[0].s: a finite number, got -Infinity");
+  EXPECT_EQ(error_of(with("\"qa_id\":\"tok/localization/0\"", "\"qa_id\":\"NaN\"")), "");  // in a string: text
   EXPECT_EQ(error_of(with("\"index\":[0,1]", "\"index\":[0,3]")),
             "t.jsonl:2: beta.index[1]: an integer in [0, 2], got 3");
   EXPECT_EQ(error_of(with("\"beta\":[0.25,0.75]", "\"beta\":[0.25]")),
