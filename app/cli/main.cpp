@@ -25,6 +25,8 @@ const Command kCommands[] = {
     {"train", app::cmd_train, "train SpatialLiDAR-LM"},
     {"eval", app::cmd_eval, "evaluate a checkpoint on QA records"},
     {"ask", app::cmd_ask, "answer one typed question about a scan"},
+    {"check-traces", app::cmd_check_traces, "check a traces file: every problem as file:line: field"},
+    {"score", app::cmd_score, "the eval tables for any model's traces file"},
 };
 
 void print_help() {

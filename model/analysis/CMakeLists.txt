@@ -7,4 +7,6 @@ target_sources(sl_model PRIVATE
   prl_ceiling.cpp
   error_histogram.cpp
   triage_table.cpp
-  triage_summary.cpp)
+  triage_summary.cpp
+  eval_report.cpp
+  trace_checks.cpp)

@@ -4,7 +4,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <map>
+
+#include <nlohmann/json.hpp>
 
 #include "model/net/evaluator.h"
 #include "model/net/inference.h"
@@ -55,6 +58,21 @@ TEST(TrainTiny, LossFallsAndTrainAccuracyBeatsChance) {
   EXPECT_EQ(loc.no_coordinate, 0) << "every localization answer carries a <loc> coordinate";
   auto traces = model::read_traces_jsonl(eo.traces_path);
   EXPECT_EQ(traces.size(), static_cast<size_t>(rep.queries));
+  // The traces name their scan and the PRL parameters that made them, and the file holds each
+  // scan's tokens once (one scan block per scan).
+  ASSERT_FALSE(traces.empty());
+  ASSERT_TRUE(traces[0].prl.has_value());
+  EXPECT_EQ(traces[0].prl->r_agg, cfg.r_agg);
+  EXPECT_EQ(traces[0].prl->r_nms, cfg.r_nms);
+  EXPECT_EQ(traces[0].prl->M, cfg.M);
+  EXPECT_FALSE(traces[0].sample_token.empty());
+  {
+    std::ifstream f(eo.traces_path);
+    std::string line;
+    int blocks = 0;
+    while (std::getline(f, line)) blocks += line.find("\"kind\":\"scan\"") != std::string::npos;
+    EXPECT_EQ(blocks, rep.scans);
+  }
   int prl_ran = 0;
   for (const auto& t : traces)
     if (t.j_star >= 0) {
@@ -96,6 +114,14 @@ TEST(TrainTiny, LossFallsAndTrainAccuracyBeatsChance) {
   }
   EXPECT_NE(model::report_tables(rep).find("retrieval miss"), std::string::npos);
   EXPECT_NE(model::report_tables(rep).find("PRL ceiling"), std::string::npos);
+  // `score` on the traces eval wrote gives eval's tables, number for number.
+  model::ScoreOptions so;
+  so.split = "train";
+  const auto scored = model::score_traces(traces, set.records, set.scenes, so, eo.traces_path);
+  auto tasks_of = [](const model::EvalReport& r) { return nlohmann::json::parse(model::report_to_json(r))["tasks"]; };
+  EXPECT_EQ(tasks_of(scored), tasks_of(rep));
+  EXPECT_EQ(scored.queries, rep.queries);
+  EXPECT_EQ(scored.scans, rep.scans);
 
   // Resume: continuing a finished run does no further steps and keeps the step count.
   model::TrainOptions again = opt;

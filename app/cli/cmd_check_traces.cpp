@@ -1,0 +1,59 @@
+// `spatiallidar check-traces`: every problem of a traces file, one line each, as
+// `file:line: field: what was expected` (docs/traces.md), and a non-zero exit when there is one.
+#include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "app/cli/dataset_args.h"
+#include "model/analysis/trace_checks.h"
+#include "model/dataset.h"
+
+namespace app {
+
+namespace {
+long line_of(const model::TraceProblem& p) {
+  const auto colon = p.where.rfind(':');
+  return colon == std::string::npos ? 0 : std::atol(p.where.c_str() + colon + 1);
+}
+}  // namespace
+
+int cmd_check_traces(int argc, char** argv) {
+  Args a(argc, argv,
+         "usage: spatiallidar check-traces --traces T [--qa Q] [--dataroot D [--format F] [--version V]]\n"
+         "         [--expand OUT]\n"
+         "Checks a traces file (docs/traces.md, formats 1 and 2): the schema and the version, every value\n"
+         "finite and in range, indices and lengths, alpha and beta summing to 1, j* an argmax of s; with\n"
+         "--qa that every qa_id is a record of Q (once); with --dataroot that the token centres and\n"
+         "coordinates lie inside their scan. Prints each problem as file:line: field: expected, and\n"
+         "exits 1 when there is one. --expand writes the file's records self-contained (no scan\n"
+         "blocks) to OUT when there is no problem.\n");
+  if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
+  a.reject_unknown({"traces", "qa", "dataroot", "format", "version", "expand"});
+  const std::string path = a.required("traces");
+  model::TraceReadResult r = model::check_traces_file(path);
+  std::vector<model::QaRecord> records;
+  if (auto qa = a.maybe("qa")) records = model::read_qa_jsonl(*qa);
+  model::Dataset ds;
+  if (a.has("dataroot")) ds = model::load_dataset(dataset_options(a));
+  auto more = model::check_trace_set(r.traces, r.lines, path, a.has("qa") ? &records : nullptr,
+                                     a.has("dataroot") ? &ds.keyframes : nullptr);
+  r.problems.insert(r.problems.end(), more.begin(), more.end());
+  std::stable_sort(r.problems.begin(), r.problems.end(),
+                   [](const auto& x, const auto& y) { return line_of(x) < line_of(y); });
+  for (const auto& p : r.problems) std::printf("%s\n", p.message().c_str());
+  if (!r.problems.empty()) {
+    std::fprintf(stderr, "check-traces: %zu problems in %s (%zu of its question records are valid)\n",
+                 r.problems.size(), path.c_str(), r.traces.size());
+    return 1;
+  }
+  std::printf("check-traces: %s: %zu question records, no problems\n", path.c_str(), r.traces.size());
+  if (auto out = a.maybe("expand")) {
+    if (*out == path) throw UsageError("--expand must name a new file, not the traces being read");
+    model::write_traces_jsonl(*out, r.traces, model::TraceLayout::per_question);
+  }
+  return 0;
+}
+
+}  // namespace app

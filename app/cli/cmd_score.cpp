@@ -1,0 +1,43 @@
+// `spatiallidar score`: the paper's tables, the failure taxonomy and the PRL ceiling for a
+// traces file, by the same code that `eval` reports with (model/analysis/eval_report.h).
+#include <cstdio>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "app/cli/dataset_args.h"
+#include "model/analysis/eval_report.h"
+#include "model/dataset.h"
+#include "model/json_util.h"
+
+namespace app {
+
+int cmd_score(int argc, char** argv) {
+  Args a(argc, argv,
+         "usage: spatiallidar score --traces T --qa Q --out report.json [--md report.md] [--split val|train|all]\n"
+         "         [--dataroot D [--format F] [--version V]]\n"
+         "Scores any model's traces (docs/traces.md) against their QA records: accuracy within 0.5/1/2 m,\n"
+         "exact match, the failure taxonomy and the PRL ceiling, the same tables `eval` prints. With\n"
+         "--dataroot the taxonomy takes the target boxes (as eval does); without, the 2 m rule around the\n"
+         "target centre. Latency comes from the traces' timing_ms. --split (default all) picks records.\n");
+  if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
+  a.reject_unknown({"traces", "qa", "out", "md", "split", "dataroot", "format", "version"});
+  model::ScoreOptions opt;
+  opt.split = a.get("split", "all");
+  if (opt.split != "val" && opt.split != "train" && opt.split != "all")
+    throw UsageError("--split must be val, train or all");
+  const std::string traces_path = a.required("traces");
+  const std::string out = a.required("out");
+  const auto traces = model::read_traces_jsonl(traces_path);
+  const auto records = model::read_qa_jsonl(a.required("qa"));
+  model::Dataset ds;
+  if (a.has("dataroot")) ds = model::load_dataset(dataset_options(a));
+  const auto rep = model::score_traces(traces, records, ds.keyframes, opt, traces_path);
+  const std::string tables = model::report_tables(rep);
+  std::printf("%s", tables.c_str());
+  model::write_file_atomically(out, model::report_to_json(rep) + "\n");
+  if (auto md = a.maybe("md")) model::write_file_atomically(*md, tables);
+  if (rep.queries == 0) throw std::runtime_error(traces_path + ": no trace answers a record of split '" + opt.split + "'");
+  return 0;
+}
+
+}  // namespace app
