@@ -14,6 +14,7 @@ PACKAGES=(
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev libspng-dev fonts-dejavu-core
   xvfb xdotool imagemagick x11-utils           # GUI tests: a real window, real input, a screenshot
   python3-matplotlib                           # the figure benchmark's peer
+  python3-numpy python3-jsonschema             # the trace example (examples/), the trace schema test
   clang libclang-rt-14-dev                     # libFuzzer + sanitizers
 )
 

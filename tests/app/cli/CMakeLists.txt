@@ -11,3 +11,8 @@ if(TARGET sl_mod_vtp)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_modules_test.sh $<TARGET_FILE:spatiallidar> ${sl_have_net})
   set_tests_properties(cli_render_modules PROPERTIES LABELS "cli" TIMEOUT 300)
 endif()
+# Traces as a public format: check-traces, score == eval, the Python writer's example
+# (python3-numpy), the JSON Schema (python3-jsonschema), malformed files.
+add_test(NAME cli_traces
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/traces_test.sh $<TARGET_FILE:spatiallidar> ${sl_have_net})
+set_tests_properties(cli_traces PROPERTIES LABELS "cli" TIMEOUT 300)

@@ -1,0 +1,122 @@
+#!/usr/bin/env bash
+# Traces as a public format, end to end on a small simulated dataroot:
+#  - eval's traces (scan blocks) pass check-traces and the JSON Schema, and `score` on them
+#    gives eval's report number for number (when the network is built);
+#  - the Python geometric baseline (examples/) writes traces that pass check-traces, score and
+#    render;
+#  - each malformed case is reported as file:line: field: expected, with exit 1.
+set -u
+BIN=$1
+HAVE_NET=${2:-0}
+SRC=$(cd "$(dirname "$0")/../../.." && pwd)
+dir=$(mktemp -d)
+trap 'rm -rf "$dir"' EXIT
+fail() { echo "FAIL: $*"; exit 1; }
+# The example needs numpy: take the first python3 that has it (Debian's python3-numpy serves
+# /usr/bin/python3, which need not be the python3 first on PATH).
+PY=""
+for p in python3 /usr/bin/python3; do
+  command -v "$p" >/dev/null && "$p" -c "import numpy" 2>/dev/null && { PY=$p; break; }
+done
+[[ -n $PY ]] || fail "no python3 with numpy (apt-get install python3-numpy)"
+
+"$BIN" sim --out "$dir/sim" --scenes 3 --frames 3 --seed 21 --quiet >/dev/null 2>&1 || fail "sim failed"
+"$BIN" qa --dataroot "$dir/sim" --out "$dir/qa.jsonl" >/dev/null 2>&1 || fail "qa failed"
+
+schema_check() {  # every line of $1 against assets/trace.schema.json
+  "$PY" - "$SRC/assets/trace.schema.json" "$1" <<'EOF' || fail "schema validation of $1"
+import json, sys
+import jsonschema
+schema = json.load(open(sys.argv[1]))
+jsonschema.Draft7Validator.check_schema(schema)
+v = jsonschema.Draft7Validator(schema)
+n = 0
+for i, line in enumerate(open(sys.argv[2]), 1):
+    if line.strip():
+        errs = list(v.iter_errors(json.loads(line)))
+        if errs:
+            sys.exit(f"{sys.argv[2]}:{i}: {errs[0].message}")
+        n += 1
+print(f"schema: {n} lines valid")
+EOF
+}
+have_jsonschema=0
+"$PY" -c "import jsonschema" 2>/dev/null && have_jsonschema=1
+[[ $have_jsonschema -eq 1 ]] || echo "NOTE: python3-jsonschema is not installed (scripts/setup.sh installs it); schema checks skipped"
+
+# --- eval's traces, and score == eval -------------------------------------------------------
+if [[ $HAVE_NET -eq 1 ]]; then
+  "$BIN" eval --dataroot "$dir/sim" --qa "$dir/qa.jsonl" --split all --limit 60 --threads 1 --quiet \
+    --traces "$dir/eval_traces.jsonl" --out "$dir/eval.json" >/dev/null || fail "eval exited $?"
+  grep -q '"kind":"scan"' "$dir/eval_traces.jsonl" || fail "eval's traces hold no scan block"
+  out=$("$BIN" check-traces --traces "$dir/eval_traces.jsonl" --qa "$dir/qa.jsonl" --dataroot "$dir/sim") ||
+    fail "check-traces on eval's traces: $out"
+  [[ $have_jsonschema -eq 1 ]] && schema_check "$dir/eval_traces.jsonl"
+  "$BIN" score --traces "$dir/eval_traces.jsonl" --qa "$dir/qa.jsonl" --dataroot "$dir/sim" \
+    --out "$dir/score.json" --md "$dir/score.md" >/dev/null || fail "score exited $?"
+  python3 - "$dir/eval.json" "$dir/score.json" <<'EOF' || fail "score differs from eval"
+import json, sys
+e, s = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
+assert e["queries"] > 0
+for k in ("queries", "scans", "tasks"):
+    if e[k] != s[k]:
+        sys.exit(f"{k}: eval {json.dumps(e[k])[:400]} vs score {json.dumps(s[k])[:400]}")
+print("score == eval on", e["queries"], "queries")
+EOF
+  grep -q "PRL ceiling" "$dir/score.md" || fail "score's tables lack the PRL ceiling"
+fi
+
+# --- the Python writer: a geometric baseline ----------------------------------------------
+"$PY" "$SRC/examples/geometric_baseline.py" --dataroot "$dir/sim" --qa "$dir/qa.jsonl" \
+  --out "$dir/geo.jsonl" >/dev/null || fail "the geometric baseline failed"
+out=$("$BIN" check-traces --traces "$dir/geo.jsonl" --qa "$dir/qa.jsonl" --dataroot "$dir/sim") ||
+  fail "check-traces on the baseline's traces: $out"
+[[ $have_jsonschema -eq 1 ]] && schema_check "$dir/geo.jsonl"
+"$BIN" score --traces "$dir/geo.jsonl" --qa "$dir/qa.jsonl" --dataroot "$dir/sim" --out "$dir/geo_score.json" \
+  >/dev/null || fail "score on the baseline's traces exited $?"
+python3 - "$dir/geo_score.json" "$dir/qa.jsonl" <<'EOF' || fail "the baseline's score"
+import json, sys
+s = json.load(open(sys.argv[1]))
+n = sum(1 for l in open(sys.argv[2]) if l.strip())
+assert s["queries"] == n, (s["queries"], n)
+loc = s["tasks"]["localization"]
+assert loc["n"] > 0 and "failures" in loc, loc
+# Geometry alone finds some objects (a PRL-shaped retrieval is being scored), not all.
+assert 0 < loc["acc_2m"] < 100, loc
+EOF
+id=$(python3 -c 'import json,sys
+for l in open(sys.argv[1]):
+    r = json.loads(l)
+    if r["task"] == "multi_step": print(r["id"]); break' "$dir/qa.jsonl")
+[[ -n $id ]] || fail "no multi_step record to render"
+"$BIN" render --dataroot "$dir/sim" --qa "$dir/qa.jsonl" --id "$id" --traces "$dir/geo.jsonl" --figure composite \
+  --size 512 --out "$dir/geo.png" >/dev/null || fail "render of a baseline trace exited $?"
+[[ -s $dir/geo.png ]] || fail "render wrote no PNG"
+[[ -n ${SL_TRACES_FIGURE:-} ]] && cp "$dir/geo.png" "$SL_TRACES_FIGURE"
+
+# --- malformed traces -----------------------------------------------------------------------
+# Each case edits the first question record (line 2) of the baseline's file in one way.
+expect_problem() {  # name, python expression on the record r, expected message prefix (regex)
+  python3 - "$dir/geo.jsonl" "$dir/bad.jsonl" "$2" <<'EOF' || fail "$1: could not build the case"
+import json, sys
+lines = open(sys.argv[1]).read().splitlines()
+r = json.loads(lines[1])
+exec(sys.argv[3])
+lines[1] = r if isinstance(r, str) else json.dumps(r)
+open(sys.argv[2], "w").write("\n".join(lines) + "\n")
+EOF
+  out=$("$BIN" check-traces --traces "$dir/bad.jsonl" --qa "$dir/qa.jsonl" 2>/dev/null)
+  rc=$?
+  [[ $rc -eq 1 ]] || fail "$1: expected exit 1, got $rc"
+  grep -qE "^$dir/bad.jsonl:2: $3" <<<"$out" || fail "$1: expected '$3', got: $out"
+}
+expect_problem "missing field" 'del r["answer_text"]' "answer_text: present \(a required field\)"
+expect_problem "wrong type" 'r["fallback"] = "no"' "fallback: true or false, got a string"
+expect_problem "NaN" 'r["beta"]["beta"][0] = float("nan")' "beta.beta\[0\]: a finite number, got NaN"
+expect_problem "null" 'r["pred_xy"][1] = None' "pred_xy\[1\]: a finite number, got null"
+expect_problem "index out of range" 'r["beta"]["index"][0] = 100000' "beta.index\[0\]: an integer in \[0, [0-9]+\], got 100000"
+expect_problem "length mismatch" 'r["beta"]["beta"].append(0.0)' "beta.beta: as many entries as beta.index"
+expect_problem "unknown id" 'r["qa_id"] = "no/such/id"' "qa_id: the id of a record of the QA file, no record 'no/such/id'"
+expect_problem "newer format" 'r["format"] = 3' "format: a format this reader knows \(1 to 2\); this is format 3"
+expect_problem "not JSON" 'r = "{\"format\": 2, "' "record: valid JSON"
+echo "traces_test: ok"
