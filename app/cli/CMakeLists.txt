@@ -20,7 +20,7 @@ install(TARGETS spatiallidar RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 # cmd_unavailable.cpp so the program always links and says what is not built.
 set(SL_CLI_COMMANDS sim info qa render export_vtp check_traces score)
 # Subcommands that need the network: in the module when sl_net is built, else unavailable.
-set(SL_NET_COMMANDS pretrain_encoder train eval ask)
+set(SL_NET_COMMANDS pretrain_encoder train eval ask serve)
 set(missing "")
 foreach(cmd IN LISTS SL_CLI_COMMANDS)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cmd_${cmd}.cpp)

@@ -37,6 +37,9 @@ SL_UNAVAILABLE_CMD(cmd_train, "train")
 #ifdef SL_MISSING_eval
 SL_UNAVAILABLE_CMD(cmd_eval, "eval")
 #endif
+#ifdef SL_MISSING_serve
+SL_UNAVAILABLE_CMD(cmd_serve, "serve")
+#endif
 #ifdef SL_MISSING_ask
 SL_UNAVAILABLE_CMD(cmd_ask, "ask")
 #endif

@@ -16,5 +16,6 @@ int cmd_eval(int argc, char** argv);
 int cmd_ask(int argc, char** argv);
 int cmd_check_traces(int argc, char** argv);
 int cmd_score(int argc, char** argv);
+int cmd_serve(int argc, char** argv);
 
 }  // namespace app

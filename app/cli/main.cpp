@@ -27,6 +27,7 @@ const Command kCommands[] = {
     {"ask", app::cmd_ask, "answer one typed question about a scan"},
     {"check-traces", app::cmd_check_traces, "check a traces file: every problem as file:line: field"},
     {"score", app::cmd_score, "the eval tables for any model's traces file"},
+    {"serve", app::cmd_serve, "the model behind the backend protocol (JSON lines on stdin/stdout)"},
 };
 
 void print_help() {

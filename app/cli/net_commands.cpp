@@ -46,5 +46,6 @@ int cmd_pretrain_encoder(int argc, char** argv) { return run_net_command("pretra
 int cmd_train(int argc, char** argv) { return run_net_command("train", argc, argv); }
 int cmd_eval(int argc, char** argv) { return run_net_command("eval", argc, argv); }
 int cmd_ask(int argc, char** argv) { return run_net_command("ask", argc, argv); }
+int cmd_serve(int argc, char** argv) { return run_net_command("serve", argc, argv); }
 
 }  // namespace app

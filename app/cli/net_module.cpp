@@ -34,7 +34,8 @@ SL_MODULE_EXPORT int sl_net_command(const char* name, int argc, char** argv, app
   static const Entry kEntries[] = {{"pretrain-encoder", app::cmd_pretrain_encoder},
                                    {"train", app::cmd_train},
                                    {"eval", app::cmd_eval},
-                                   {"ask", app::cmd_ask}};
+                                   {"ask", app::cmd_ask},
+                                   {"serve", app::cmd_serve}};
   int rc = 1;
   guarded(err, [&] {
     for (const auto& e : kEntries)

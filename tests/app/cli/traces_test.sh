@@ -64,6 +64,40 @@ for k in ("queries", "scans", "tasks"):
 print("score == eval on", e["queries"], "queries")
 EOF
   grep -q "PRL ceiling" "$dir/score.md" || fail "score's tables lack the PRL ceiling"
+
+  # serve: the same model behind the backend protocol answers as eval did, from the dataroot
+  # path and from inline points alike, and names errors without stopping.
+  "$PY" - "$BIN" "$dir/sim" "$dir/qa.jsonl" "$dir/eval_traces.jsonl" <<'EOF' || fail "serve"
+import base64, json, subprocess, sys
+bin_, root, qa, traces = sys.argv[1:5]
+recs = {r["id"]: r for r in map(json.loads, open(qa))}
+evald = [t for t in map(json.loads, open(traces)) if t.get("kind") != "scan" and t["answer_text"].endswith("<loc>")][:3]
+reqs = [{"id": 0, "op": "hello"}]
+for k, t in enumerate(evald):
+    r = recs[t["qa_id"]]
+    pts = base64.b64encode(open(f"{root}/{r['lidar_path']}", "rb").read()).decode()
+    reqs.append({"id": f"p{k}", "op": "answer", "sample": {"token": r["sample_token"], "lidar_path": r["lidar_path"]},
+                 "question": r["question"], "qa_id": r["id"]})
+    reqs.append({"id": f"i{k}", "op": "answer", "sample": {"token": r["sample_token"] + "-inline", "points": pts,
+                 "num_fields": 5}, "question": r["question"], "qa_id": r["id"]})
+reqs.append({"id": 9, "op": "answer", "sample": {"token": "t"}, "question": "x"})
+text = "".join(json.dumps(q) + "\n" for q in reqs) + "garbage\n"
+out = subprocess.run([bin_, "serve", "--dataroot", root], input=text, capture_output=True, text=True,
+                     timeout=120).stdout.splitlines()
+rep = [json.loads(l) for l in out]
+assert len(rep) == len(reqs) + 1, out
+assert rep[0]["ok"] and rep[0]["protocol"] == 1 and rep[0]["variant"], rep[0]
+assert evald, "no coordinate answer in eval's traces"
+for k, t in enumerate(evald):
+    for got in (rep[1 + 2 * k], rep[2 + 2 * k]):
+        assert got["ok"], got
+        g = got["trace"]
+        for f in ("answer_text", "pred_class", "pred_xy", "j_star", "p_coarse"):
+            assert g[f] == t[f], (f, g[f], t[f])
+assert rep[-2] == {"id": 9, "ok": False, "error": "sample: expected lidar_path or points"}, rep[-2]
+assert not rep[-1]["ok"] and rep[-1]["id"] is None
+print("serve == eval on", len(evald), "answers (path and inline points)")
+EOF
 fi
 
 # --- the Python writer: a geometric baseline ----------------------------------------------
