@@ -21,3 +21,21 @@ foreach(target fuzz_scan_bin fuzz_nuscenes_table fuzz_kitti_text fuzz_pcd_boxes)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   sl_warnings(${target})
 endforeach()
+
+# The trace reader (model/trace*.cpp): reading, the invariants of what it accepts, write + re-read.
+add_library(sl_trace_fuzz STATIC ${PROJECT_SOURCE_DIR}/model/trace.cpp ${PROJECT_SOURCE_DIR}/model/trace_read.cpp
+            ${PROJECT_SOURCE_DIR}/model/json_util.cpp)
+target_include_directories(sl_trace_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sl_trace_fuzz PRIVATE nlohmann_json::nlohmann_json)
+add_executable(fuzz_trace_reader fuzz_trace_reader.cpp)
+target_link_libraries(fuzz_trace_reader PRIVATE sl_trace_fuzz)
+target_compile_options(fuzz_trace_reader PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_trace_reader PRIVATE -fsanitize=fuzzer)
+sl_warnings(fuzz_trace_reader)
+
+# The backend protocol's request reader (model/backend_protocol.cpp; inline points use the scan parser).
+add_executable(fuzz_backend_protocol fuzz_backend_protocol.cpp ${PROJECT_SOURCE_DIR}/model/backend_protocol.cpp)
+target_link_libraries(fuzz_backend_protocol PRIVATE sl_io_fuzz nlohmann_json::nlohmann_json)
+target_compile_options(fuzz_backend_protocol PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_backend_protocol PRIVATE -fsanitize=fuzzer)
+sl_warnings(fuzz_backend_protocol)

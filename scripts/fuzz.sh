@@ -6,7 +6,7 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 secs="${1:-${SL_FUZZ_SECONDS:-20}}"
 build="${SL_FUZZ_BUILD:-$here/build-fuzz}"
-targets=(fuzz_scan_bin fuzz_nuscenes_table fuzz_kitti_text fuzz_pcd_boxes)
+targets=(fuzz_scan_bin fuzz_nuscenes_table fuzz_kitti_text fuzz_pcd_boxes fuzz_trace_reader fuzz_backend_protocol)
 
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang)" >&2; exit 2; }
 san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
