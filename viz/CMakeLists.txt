@@ -49,7 +49,8 @@ add_library(sl_viz STATIC
   builder_parts.cpp
   recipe.cpp
   gl_renderer.cpp
-  draw_list.cpp)
+  draw_list.cpp
+  realism_figure.cpp)
 target_include_directories(sl_viz PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sl_viz PUBLIC sl_model sl_gl_api PRIVATE sl_imgui_core nlohmann_json::nlohmann_json)
 sl_warnings(sl_viz)

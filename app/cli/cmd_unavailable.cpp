@@ -40,4 +40,7 @@ SL_UNAVAILABLE_CMD(cmd_eval, "eval")
 #ifdef SL_MISSING_ask
 SL_UNAVAILABLE_CMD(cmd_ask, "ask")
 #endif
+#ifdef SL_MISSING_realism
+SL_UNAVAILABLE_CMD(cmd_realism, "realism")
+#endif
 }  // namespace app

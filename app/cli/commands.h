@@ -14,5 +14,6 @@ int cmd_pretrain_encoder(int argc, char** argv);
 int cmd_train(int argc, char** argv);
 int cmd_eval(int argc, char** argv);
 int cmd_ask(int argc, char** argv);
+int cmd_realism(int argc, char** argv);
 
 }  // namespace app

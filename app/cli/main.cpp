@@ -25,6 +25,7 @@ const Command kCommands[] = {
     {"train", app::cmd_train, "train SpatialLiDAR-LM"},
     {"eval", app::cmd_eval, "evaluate a checkpoint on QA records"},
     {"ask", app::cmd_ask, "answer one typed question about a scan"},
+    {"realism", app::cmd_realism, "compare a simulated world with a real one (statistics + figure)"},
 };
 
 void print_help() {

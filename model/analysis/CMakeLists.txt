@@ -7,4 +7,5 @@ target_sources(sl_model PRIVATE
   prl_ceiling.cpp
   error_histogram.cpp
   triage_table.cpp
-  triage_summary.cpp)
+  triage_summary.cpp
+  realism.cpp)

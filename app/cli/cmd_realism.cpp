@@ -1,0 +1,88 @@
+// `spatiallidar realism`: how close a simulated dataroot is to a real one, as ~13 one-number
+// statistics (the real value against the simulated 5-95 % band), a markdown report and one
+// figure of the distributions behind them.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "app/cli/args.h"
+#include "app/cli/commands.h"
+#include "model/analysis/realism.h"
+#include "model/dataset.h"
+#include "model/json_util.h"
+#include "viz/headless.h"
+#include "viz/realism_figure.h"
+
+namespace app {
+
+namespace {
+
+const char* kUsage =
+    "usage: spatiallidar realism --sim D1 --real D2 [--out report.md] [--figure realism.png]\n"
+    "                            [--max-sim N] [--sim-format F] [--real-format F]\n"
+    "\n"
+    "Compares two worlds keyframe by keyframe: points per ring, height and intensity\n"
+    "histograms, the share of points inside annotated boxes, the share of points above the\n"
+    "ground (5th percentile of z per 4 m cell + 0.3 m) in no box, points per object against\n"
+    "distance (car, pedestrian, barrier). Each statistic of D2 (median over its keyframes) is\n"
+    "checked against the 5-95 % band of the same statistic over the keyframes of D1.\n"
+    "\n"
+    "  --sim D1            the simulated dataroot (at least 50 keyframes for a useful band)\n"
+    "  --real D2           the real dataroot\n"
+    "  --out FILE          write the report as markdown (the table is printed either way)\n"
+    "  --figure FILE       draw the distributions to PNG (headless); no points are drawn\n"
+    "  --max-sim N         use the first N keyframes of D1 (default: all)\n"
+    "  --sim-format F, --real-format F   nuscenes (default), kitti or pcd\n";
+
+std::vector<model::KeyframeRealism> measure_all(const std::string& root, const std::string& format, long max_n) {
+  model::LoadOptions lo;
+  lo.dataroot = root;
+  lo.format = model::parse_format(format);
+  model::Dataset ds = model::load_dataset(lo);
+  if (ds.keyframes.empty()) throw model::DataError(root + ": no keyframes to measure");
+  std::vector<model::KeyframeRealism> out;
+  for (auto& s : ds.keyframes) {
+    if (max_n > 0 && static_cast<long>(out.size()) >= max_n) break;
+    model::load_points(s);
+    if (s.points.empty()) {
+      std::fprintf(stderr, "realism: %s: sample %s has no points; skipped\n", root.c_str(), s.sample_token.c_str());
+      continue;
+    }
+    out.push_back(model::measure_keyframe_realism(s));
+    s.points.clear();
+    s.points.shrink_to_fit();
+  }
+  if (out.empty()) throw model::DataError(root + ": every keyframe is empty");
+  return out;
+}
+
+}  // namespace
+
+int cmd_realism(int argc, char** argv) {
+  Args args(argc, argv, kUsage);
+  if (args.help()) {
+    std::printf("%s", kUsage);
+    return 0;
+  }
+  args.reject_unknown({"sim", "real", "out", "figure", "max-sim", "sim-format", "real-format"});
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  const std::string sim_root = args.required("sim"), real_root = args.required("real");
+  const long max_sim = args.get_int("max-sim", 0);
+  if (max_sim < 0) throw UsageError("--max-sim must be a non-negative integer");
+  const auto sim = measure_all(sim_root, args.get("sim-format", "nuscenes"), max_sim);
+  const auto real = measure_all(real_root, args.get("real-format", "nuscenes"), 0);
+  if (sim.size() < 50)
+    std::fprintf(stderr, "realism: warning: only %zu simulated keyframes (the band needs at least 50)\n", sim.size());
+  const model::RealismReport report = model::compare_realism(sim, real);
+  const std::string md = model::realism_markdown(report, sim_root, real_root);
+  std::printf("%s", md.c_str());
+  if (args.has("out")) model::write_file_atomically(args.required("out"), md);
+  if (args.has("figure")) {
+    const viz::Figure fig = viz::build_realism_figure(report, 1400, 1000, "Realism");
+    viz::HeadlessRenderer r(fig.width, fig.height);
+    viz::write_png(args.required("figure"), r.render(fig));
+  }
+  return 0;
+}
+
+}  // namespace app
