@@ -16,6 +16,7 @@ int cmd_train(int argc, char** argv) {
          "         [--encoder encoder.ckpt] [--resume ckpt] [--split train|all] [--epochs N] [--max-steps N]\n"
          "         [--time-budget SECONDS] [--threads 2] [--save-every 100] [--log train.log] [--seed S]\n"
          "         [--export weights.ckpt] [--version V] [--format nuscenes|kitti]\n"
+         "         [--augment on|dropout=0.08,jitter=0.02,scale=0.8:1.25,offset=3,thin=0.25:8]\n"
          "Questions are grouped by scan so the point-token prefix is computed once per scan; with the\n"
          "default config the encoder is frozen (pretrain it first with `spatiallidar pretrain-encoder`)\n"
          "and its point tokens are cached. Progress (loss, rate, ETA) goes to stdout and the log file\n"
@@ -25,7 +26,7 @@ int cmd_train(int argc, char** argv) {
   if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
   a.reject_unknown({"dataroot", "qa", "out", "variant", "config", "tiny", "encoder", "resume", "split", "epochs",
                     "max-steps", "time-budget", "threads", "save-every", "log", "seed", "version", "format", "quiet",
-                    "log-every", "export"});
+                    "log-every", "export", "augment"});
   model::NetConfig cfg = model::load_config(a.has("tiny") ? "tiny" : a.get("config", "default"));
   if (auto v = a.maybe("variant")) {
     auto var = model::variant_from_name(*v);
@@ -47,6 +48,13 @@ int cmd_train(int argc, char** argv) {
   opt.max_steps = a.get_int("max-steps", 0);
   opt.time_budget_s = a.get_double("time-budget", 0);
   opt.quiet = a.has("quiet");
+  if (a.has("augment")) {  // points only; the questions stay those of the original scan
+    try {
+      opt.augment = model::parse_point_augment(a.required("augment"));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--augment: ") + e.what());
+    }
+  }
 
   const model::LoadOptions lo = dataset_options(a);
   model::TrainData data;

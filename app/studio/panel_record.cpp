@@ -7,6 +7,7 @@
 #include "app/studio/annotation_bridge.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio_actions.h"
+#include "model/analysis/object_shares.h"
 #include "model/analysis/prl_ceiling.h"
 #include "model/net/config.h"
 
@@ -55,6 +56,15 @@ void draw_record_summary(AppState& s, bool with_trace) {
   if (t->pred_xy) ImGui::Text("p^ = (%.2f, %.2f)", (*t->pred_xy)[0], (*t->pred_xy)[1]);
   if (t->p_coarse) ImGui::Text("p~ = (%.2f, %.2f)%s", (*t->p_coarse)[0], (*t->p_coarse)[1], t->fallback ? " (fallback)" : "");
   ImGui::Text("j* = %d of M = %zu, |N_ref| = %zu", t->j_star, t->proposals.size(), t->beta_index.size());
+  if (!t->proposals.empty() && s.data.scene_token == r->sample_token) {  // zero-shot readout, as `eval` prints it
+    model::ObjectShares z;
+    model::add_scan_proposals(s.data.scene, *t, z);
+    model::add_question_argmax(s.data.scene, *t, z);
+    ImGui::Text("proposals on objects (box + 0.5 m): %d of %d (%.0f %%)", z.proposals_on_object, z.proposals,
+                100.0 * z.proposal_share());
+    ImGui::Text("argmax-alpha proposal j=%d: %s", model::argmax_alpha(*t),
+                z.argmax_on_object ? "on an annotated object" : "on no annotated object");
+  }
   ImGui::Text("time: encoder %.1f, LM %.1f, PRL %.1f ms", t->encoder_ms, t->lm_ms, t->prl_ms);
   for (const auto& row : s.triage.rows) {
     if (row.record != s.selected) continue;

@@ -8,4 +8,5 @@ target_sources(sl_model PRIVATE
   error_histogram.cpp
   triage_table.cpp
   triage_summary.cpp
-  realism.cpp)
+  realism.cpp
+  object_shares.cpp)

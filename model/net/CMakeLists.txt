@@ -6,7 +6,7 @@ add_library(sl_net STATIC
   config.cpp tokenizer.cpp serialization.cpp voxel_grid.cpp
   patch_attention.cpp encoder.cpp lm.cpp prl.cpp spatial_lm.cpp
   examples.cpp checkpoint.cpp losses.cpp train_util.cpp trainer.cpp pretrain.cpp
-  inference.cpp evaluator.cpp)
+  inference.cpp evaluator.cpp augment.cpp)
 target_include_directories(sl_net PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sl_net PUBLIC sl_model PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
 target_compile_definitions(sl_net PRIVATE SL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -15,4 +15,4 @@ sl_warnings(sl_net)
 target_precompile_headers(sl_net PRIVATE <torch/torch.h>)
 # Loading the (large) precompiled header costs more than the torch-free files themselves.
 set_source_files_properties(config.cpp tokenizer.cpp serialization.cpp voxel_grid.cpp examples.cpp train_util.cpp
-  evaluator.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  evaluator.cpp augment.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON)

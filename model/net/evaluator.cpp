@@ -100,6 +100,7 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
     sum_e += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - te).count();
     ++rep.scans;
     if (!had) { sc.points.clear(); sc.points.shrink_to_fit(); }
+    bool scan_proposals_counted = false;
     for (const QaRecord* r : recs) {
       Trace tr;
       const auto tq = std::chrono::steady_clock::now();
@@ -115,6 +116,11 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
       TaskMetrics& m = rep.tasks[static_cast<int>(r->task)];
       score(*r, tr, q, m);
       classify(*r, tr, q, sc, session.config().r_agg, m);
+      if (!tr.proposals.empty() && !scan_proposals_counted) {  // proposal centres are the scan's
+        add_scan_proposals(sc, tr, rep.object_shares);
+        scan_proposals_counted = true;
+      }
+      if (is_coordinate_task(r->task)) add_question_argmax(sc, tr, rep.object_shares);
       if (!opt.traces_path.empty()) traces.push_back(std::move(tr));
       ++done;
     }
@@ -173,6 +179,11 @@ std::string report_to_json(const EvalReport& r) {
   j["mean_query_ms_batch1"] = r.mean_query_ms;
   j["mean_encode_ms"] = r.mean_encode_ms;
   j["peak_rss_mb"] = r.peak_rss_mb;
+  auto& z = j["object_shares"];
+  z["proposals"] = r.object_shares.proposals;
+  z["proposal_share"] = r.object_shares.proposal_share();
+  z["coordinate_questions"] = r.object_shares.questions;
+  z["argmax_alpha_share"] = r.object_shares.argmax_share();
   return j.dump(2);
 }
 
@@ -181,6 +192,7 @@ std::string report_tables(const EvalReport& r) {
   char b[256];
   os << "checkpoint " << r.checkpoint << " (" << r.variant << "), split " << r.split << ": " << r.queries
      << " queries on " << r.scans << " scans\n\n";
+  if (r.object_shares.proposals > 0) os << "zero-shot readout: " << object_shares_line(r.object_shares) << "\n\n";
   os << "| task | n | acc@0.5 m | acc@1 m | acc@2 m | mean error (m) |\n|---|---|---|---|---|---|\n";
   for (Task t : {Task::localization, Task::single_step, Task::multi_step}) {
     const auto& m = r.tasks[static_cast<int>(t)];

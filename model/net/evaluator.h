@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "model/analysis/failure_taxonomy.h"
+#include "model/analysis/object_shares.h"
 #include "model/analysis/prl_ceiling.h"
 #include "model/net/inference.h"
 #include "model/qa_record.h"
@@ -48,6 +49,7 @@ struct EvalReport {
   double mean_query_ms = 0;     // answer() at batch 1 on an encoded scan
   double mean_encode_ms = 0;    // new scan: grid sampling + encoder + prefix + proposals
   double peak_rss_mb = 0;       // VmHWM of this process
+  ObjectShares object_shares;   // zero-shot readout: proposals (and argmax-alpha) on annotated objects
 };
 
 // Scenes need not have points; they are loaded (and freed) scan by scan.

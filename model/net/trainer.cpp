@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "model/dataset.h"
+#include "model/net/augment.h"
 #include "model/net/checkpoint.h"
 #include "model/net/losses.h"
 #include "model/net/spatial_lm.h"
@@ -84,7 +85,7 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
       Scene& sc = *scans[i]->scene;
       const bool had = !sc.points.empty();
       if (!had) load_points(sc);
-      auto in = scan_to_input(sc.points, cfg);
+      auto in = scan_to_input(training_points(sc, opt.augment, cfg.seed, -1), cfg);
       auto out = model->encoder->forward(in);
       scans[i]->tokens = model->encoder->select_tokens(out, in);
       if (!had) { sc.points.clear(); sc.points.shrink_to_fit(); }
@@ -161,7 +162,7 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
         Scene& sc = *it.scene;
         const bool had = !sc.points.empty();
         if (!had) load_points(sc);
-        auto in = scan_to_input(sc.points, cfg);
+        auto in = scan_to_input(training_points(sc, opt.augment, cfg.seed, step), cfg);
         if (!had) sc.points.clear();
         tokens = model->encoder->select_tokens(model->encoder->forward(in), in);
       }

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "model/net/augment.h"
 #include "model/net/config.h"
 #include "model/qa_record.h"
 #include "model/scene.h"
@@ -26,6 +27,7 @@ struct TrainOptions {
   double time_budget_s = 0;         // > 0: stop, save and return once exceeded
   int64_t max_steps = 0;            // > 0: cap on optimiser steps
   bool quiet = false;               // no progress on stdout (the log file is still written)
+  PointAugment augment;             // points only, per step (model/net/augment.h); off by default
 };
 
 struct TrainData {

@@ -2,6 +2,7 @@
 target_sources(sl_model PRIVATE
   sim_catalog.cpp
   sim_world.cpp
+  sim_background.cpp
   sim_traffic.cpp
   sim_people.cpp
   sim_overlap.cpp

@@ -1,5 +1,6 @@
 // Per-class size distributions (nuScenes-like means and spreads), body parts and surface
 // reflectance of the simulator's objects, and the nuScenes-lidarseg category list.
+#include <algorithm>
 #include <stdexcept>
 
 #include "model/sim/sim_rng.h"
@@ -75,16 +76,39 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
     a.category = "vehicle.car";
     a.label = kSegCar;
     a.reflect = static_cast<float>(rng.uniform(8, 45));
-    const double zb = 0.58 * a.h;
-    a.parts = {part(0, 0, a.l / 2, a.w / 2, 0, zb), part(-0.06 * a.l, 0, 0.27 * a.l, 0.45 * a.w, zb, a.h)};
+    // Body a little narrower than the box, mirrors reaching its sides, and a cabin whose
+    // shape tells a saloon, an estate / van and a pickup with its open bed apart.
+    const double zb = 0.5 * a.h, hw = 0.46 * a.w;
+    const double shape = rng.uniform();
+    a.parts = {part(0, 0, a.l / 2, hw, 0.12 * a.h, zb)};
+    if (shape < 0.55) {  // saloon / hatchback
+      a.parts.push_back(part(-0.06 * a.l, 0, 0.27 * a.l, 0.42 * a.w, zb, a.h));
+    } else if (shape < 0.85) {  // estate, SUV, van: the cabin runs to the rear
+      a.parts.push_back(part(-0.12 * a.l, 0, 0.36 * a.l, 0.44 * a.w, zb, a.h));
+    } else {  // pickup: cab, then an open bed (two side walls and a tailgate)
+      a.parts.push_back(part(0.05 * a.l, 0, 0.17 * a.l, 0.43 * a.w, zb, a.h));
+      const double bed_c = -0.3 * a.l, bed_h = 0.16 * a.l;
+      for (int k = -1; k <= 1; k += 2) a.parts.push_back(part(bed_c, k * (hw - 0.04), bed_h, 0.04, zb, zb + 0.3));
+      a.parts.push_back(part(-a.l / 2 + 0.04, 0, 0.04, hw, zb, zb + 0.3));
+    }
+    for (int k = -1; k <= 1; k += 2)  // wing mirrors
+      a.parts.push_back(part(0.12 * a.l, k * (0.5 * a.w - 0.05), 0.06, 0.05, zb + 0.05, zb + 0.2));
   } else if (kind == "truck") {
     draw_size(a, rng, {6.9, 1.5, 4.8, 10.5, 2.5, 0.2, 2.0, 2.95, 2.85, 0.45, 2.0, 3.9});
     a.category = "vehicle.truck";
     a.label = kSegTruck;
     a.reflect = static_cast<float>(rng.uniform(15, 50));
     const double cab = 2.1;
-    a.parts = {part(a.l / 2 - cab / 2, 0, cab / 2, a.w / 2, 0, 0.85 * a.h),
-               part(-cab / 2 - 0.05, 0, (a.l - cab) / 2 - 0.05, a.w / 2, 0.35, a.h)};
+    a.parts = {part(a.l / 2 - cab / 2, 0, cab / 2, a.w / 2 - 0.08, 0.3, 0.85 * a.h)};
+    for (int k = -1; k <= 1; k += 2)  // mirrors on arms
+      a.parts.push_back(part(a.l / 2 - 0.4, k * (a.w / 2 - 0.05), 0.05, 0.05, 0.55 * a.h, 0.75 * a.h));
+    const double cargo_hl = (a.l - cab) / 2 - 0.05, cargo_c = -cab / 2 - 0.05;
+    if (rng.chance(0.65)) {  // box body
+      a.parts.push_back(part(cargo_c, 0, cargo_hl, a.w / 2, 0.35, a.h));
+    } else {  // flatbed with side boards and a low load
+      a.parts.push_back(part(cargo_c, 0, cargo_hl, a.w / 2, 0.6, 1.0));
+      a.parts.push_back(part(cargo_c, 0, cargo_hl * rng.uniform(0.3, 0.9), 0.4 * a.w, 1.0, rng.uniform(1.4, 0.9 * a.h)));
+    }
   } else if (kind == "bus") {
     draw_size(a, rng, {11.1, 0.9, 9.0, 13.2, 2.95, 0.1, 2.65, 3.2, 3.45, 0.2, 3.0, 3.9});
     a.category = "vehicle.bus.rigid";
@@ -96,7 +120,12 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
     a.category = "vehicle.trailer";
     a.label = kSegTrailer;
     a.reflect = static_cast<float>(rng.uniform(20, 60));
-    a.parts = {part(0, 0, a.l / 2, a.w / 2, 1.05, a.h), part(-a.l / 2 + 1.6, 0, 1.5, a.w / 2 - 0.1, 0.0, 1.05)};
+    if (rng.chance(0.7)) {  // box trailer on its wheels
+      a.parts = {part(0, 0, a.l / 2, a.w / 2, 1.05, a.h), part(-a.l / 2 + 1.6, 0, 1.5, a.w / 2 - 0.1, 0.0, 1.05)};
+    } else {  // flatbed trailer with a container or a stack of goods on part of the deck
+      a.parts = {part(0, 0, a.l / 2, a.w / 2, 1.0, 1.35), part(-a.l / 2 + 1.6, 0, 1.5, a.w / 2 - 0.1, 0.0, 1.0),
+                 part(rng.uniform(-0.2, 0.2) * a.l, 0, a.l * rng.uniform(0.15, 0.4), a.w / 2 - 0.05, 1.35, a.h)};
+    }
   } else if (kind == "construction") {
     draw_size(a, rng, {6.4, 1.1, 4.2, 9.0, 2.85, 0.25, 2.2, 3.4, 3.2, 0.4, 2.3, 4.0});
     a.category = "vehicle.construction";
@@ -115,16 +144,28 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
       a.label = kind == "worker" ? kSegWorker : kSegAdult;
     }
     a.reflect = static_cast<float>(kind == "worker" ? rng.uniform(50, 90) : rng.uniform(5, 25));
+    // Two legs (apart in the stride when walking), torso, two arms, head.
     const double hl = a.l / 2, hw = a.w / 2;
-    a.parts = {part(0, 0, 0.45 * hl, 0.6 * hw, 0, 0.5 * a.h), part(0, 0, 0.6 * hl, 0.95 * hw, 0.5 * a.h, 0.86 * a.h),
-               part(0, 0, 0.35 * hl, 0.3 * hw, 0.86 * a.h, a.h)};
+    const double stride = rng.uniform(0.0, 0.5) * hl;
+    a.parts = {part(stride, 0.3 * hw, 0.22 * hl, 0.22 * hw, 0, 0.48 * a.h),
+               part(-stride, -0.3 * hw, 0.22 * hl, 0.22 * hw, 0, 0.48 * a.h),
+               part(0, 0, 0.45 * hl, 0.62 * hw, 0.46 * a.h, 0.82 * a.h),
+               part(0.1 * hl, 0.8 * hw, 0.2 * hl, 0.16 * hw, 0.5 * a.h, 0.8 * a.h),
+               part(-0.1 * hl, -0.8 * hw, 0.2 * hl, 0.16 * hw, 0.5 * a.h, 0.8 * a.h),
+               part(0, 0, 0.3 * hl, 0.28 * hw, 0.85 * a.h, a.h)};
   } else if (kind == "bicycle") {
     draw_size(a, rng, {1.76, 0.12, 1.45, 2.05, 0.6, 0.07, 0.45, 0.8, with_rider ? 1.7 : 1.1, 0.1, 0.95, 1.95});
     a.category = "vehicle.bicycle";
     a.label = kSegBicycle;
     a.reflect = static_cast<float>(rng.uniform(10, 40));
-    a.parts = {part(0, 0, a.l / 2, 0.08, 0.05, 0.95 * (with_rider ? 0.6 : 0.9) * a.h)};
-    if (with_rider) a.parts.push_back(part(-0.1 * a.l, 0, 0.16 * a.l, 0.4 * a.w, 0.55 * a.h, a.h));
+    // Two wheels, the frame between them, and the rider (legs and torso) when ridden.
+    const double wheel = std::min(0.36, 0.2 * a.l), top = (with_rider ? 0.6 : 0.9) * a.h;
+    a.parts = {part(a.l / 2 - wheel, 0, wheel, 0.03, 0.02, 2 * wheel), part(-a.l / 2 + wheel, 0, wheel, 0.03, 0.02, 2 * wheel),
+               part(0, 0, a.l / 2 - wheel, 0.05, 0.45 * top, 0.95 * top)};
+    if (with_rider) {
+      a.parts.push_back(part(-0.05 * a.l, 0, 0.12 * a.l, 0.35 * a.w, 0.35 * a.h, 0.6 * a.h));
+      a.parts.push_back(part(-0.08 * a.l, 0, 0.16 * a.l, 0.42 * a.w, 0.6 * a.h, a.h));
+    }
     a.attribute = with_rider ? "cycle.with_rider" : "cycle.without_rider";
   } else if (kind == "motorcycle") {
     draw_size(a, rng, {2.11, 0.17, 1.7, 2.5, 0.77, 0.09, 0.6, 1.0, with_rider ? 1.55 : 1.2, 0.12, 1.0, 1.8});

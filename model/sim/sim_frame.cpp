@@ -88,7 +88,8 @@ SimFrame render_sim_frame(const SimWorld& w, int frame, uint64_t seed, const Lid
     const double radius = s.shape == SimShape::box ? std::hypot(s.hx, s.hy) : s.hx;
     if (std::hypot(s.cx, s.cy) - radius > reach) continue;
     s.yaw = s.shape == SimShape::box ? tf.yaw(s0.yaw) : 0.0;
-    s.z0 -= kSimLidarZ, s.z1 -= kSimLidarZ;
+    const double curve = sim_vertical_curve(w.road, s0.cx, ego_u);
+    s.z0 += curve - kSimLidarZ, s.z1 += curve - kSimLidarZ;
     solids.push_back(s);
   }
   std::vector<SimBoxGeom> geoms;
@@ -99,7 +100,9 @@ SimFrame render_sim_frame(const SimWorld& w, int frame, uint64_t seed, const Lid
     tf.point(u, v, g.cx, g.cy);
     if (std::hypot(g.cx, g.cy) > kSimAnnotationRange) continue;
     g.yaw = tf.yaw(a.yaw);
-    g.hl = a.l / 2, g.hw = a.w / 2, g.z0 = -kSimLidarZ, g.z1 = a.h - kSimLidarZ;
+    // Where the actor stands now: its own ground level plus the road's curve seen from the ego.
+    const double base = a.z_base + sim_vertical_curve(w.road, u, ego_u);
+    g.hl = a.l / 2, g.hw = a.w / 2, g.z0 = base - kSimLidarZ, g.z1 = base + a.h - kSimLidarZ;
     const int owner = static_cast<int>(geoms.size());
     geoms.push_back(g);
     out.actor.push_back(i);
@@ -107,7 +110,7 @@ SimFrame render_sim_frame(const SimWorld& w, int frame, uint64_t seed, const Lid
     for (const SimPart& p : a.parts) {
       SimSolid s;
       tf.point(u + p.dx * cy - p.dy * sy, v + p.dx * sy + p.dy * cy, s.cx, s.cy);
-      s.yaw = g.yaw, s.hx = p.hl, s.hy = p.hw, s.z0 = p.z0 - kSimLidarZ, s.z1 = p.z1 - kSimLidarZ;
+      s.yaw = g.yaw, s.hx = p.hl, s.hy = p.hw, s.z0 = g.z0 + p.z0, s.z1 = g.z0 + p.z1;
       s.label = a.label, s.reflect = a.reflect, s.owner = owner;
       solids.push_back(s);
     }
@@ -115,11 +118,12 @@ SimFrame render_sim_frame(const SimWorld& w, int frame, uint64_t seed, const Lid
 
   // Ground surfaces: sensor frame -> road frame (inverse of tf).
   const SimRoad& road = w.road;
-  auto ground = [&](double x, double y, unsigned char& label, float& reflect) {
+  auto ground = [&](double x, double y, unsigned char& label, float& reflect, float& lift) {
     const double fx = y, fy = -x;
     const double u = tf.su + fx * tf.c - fy * tf.s, v = tf.sv + fx * tf.s + fy * tf.c;
     label = sim_ground_label(road, u, v);
     reflect = sim_ground_reflect(road, u, v);
+    lift = static_cast<float>(sim_ground_lift(road, u, v) + sim_vertical_curve(road, u, ego_u));
   };
   LidarSpec lidar = spec;
   lidar.sensor_height = kSimLidarZ;
@@ -146,14 +150,15 @@ SimFrame render_sim_frame(const SimWorld& w, int frame, uint64_t seed, const Lid
     Box b;
     b.cls = class_from_nuscenes_category(a.category);
     b.category = a.category;
-    b.x = g.cx, b.y = g.cy, b.z = -kSimLidarZ + a.h / 2;
+    b.x = g.cx, b.y = g.cy, b.z = g.z0 + a.h / 2;
     b.l = a.l, b.w = a.w, b.h = a.h, b.yaw = g.yaw;
     b.num_lidar_pts = scan.box_points[j];
     b.token = sim_token(seed, "sample_annotation", w.scene_index, ai, frame);
     b.instance_token = sim_token(seed, "instance", w.scene_index, ai);
     sc.boxes.push_back(std::move(b));
     const double u = a.u0 + a.vu * t, v = a.v0 + a.vv * t;
-    out.box_global.push_back({w.gx0 + ct * u - st * v, w.gy0 + st * u + ct * v, a.h / 2, wrap(w.theta0 + a.yaw)});
+    out.box_global.push_back({w.gx0 + ct * u - st * v, w.gy0 + st * u + ct * v, g.z0 + kSimLidarZ + a.h / 2,
+                              wrap(w.theta0 + a.yaw)});
     out.attribute.push_back(a.attribute);
     out.visibility.push_back(visibility_token(scan.box_points[j], scan.box_unoccluded[j]));
   }

@@ -16,6 +16,20 @@ constexpr double kTwoPi = 2 * kPi;
 constexpr double kInside = 0.003;  // owned returns are kept this far inside their box (m)
 constexpr double kGrow = 0.003;    // other returns this close to a box are dropped (m)
 
+// The ego's roof in the sensor frame (the sensor sits 0.37 m above it, 0.6 m behind the
+// windscreen), fitted to the ego returns per low ring of a real nuScenes scan (746, 673,
+// ... 24 on rings 0-10); a share of the rays passes its rounded edges to the ground.
+constexpr double kEgoRoofZ = -0.37, kEgoRoofHalfWidth = 0.8, kEgoRoofBack = -0.9, kEgoRoofFront = 0.6;
+constexpr double kEgoRoofHit = 0.7;
+constexpr float kEgoReflect = 30.0f;
+constexpr unsigned char kSegEgo = 31;  // lidarseg vehicle.ego
+// Glass: the share of rays that return from the room behind (the rest give no return).
+constexpr double kGlassInterior = 0.3;
+// Dark objects (base reflectance under kDarkReflect: black paint, tyres) lose returns,
+// more at long range; the ground does not (it is seen at steep angles up close).
+constexpr float kDarkReflect = 12.0f;
+constexpr double kDarkDropout = 0.35;
+
 // Azimuth interval of a shape seen from the sensor, and its nearest BEV distance.
 struct Span {
   double lo = 0, hi = 0, dmin = 0;
@@ -106,9 +120,16 @@ Bins make_bins(const std::vector<Span>& spans, int n, double az0, double step) {
   return b;
 }
 
-// Ray from the origin along unit d: entry distance into the solid (or < 0) and |cos| of
-// the incidence angle at the hit.
-double intersect(const SimSolid& s, double c, double sn, const double d[3], double& cos_inc) {
+// Where a ray entered a solid: |cos| of the incidence angle, and for boxes the face (axis
+// 0: +-hx, 1: +-hy, 2: top or bottom) and the hit point in the box frame.
+struct Entry {
+  double cos_inc = 0;
+  int axis = -1;
+  double lx = 0, ly = 0, z = 0;
+};
+
+// Ray from the origin along unit d: entry distance into the solid (or < 0).
+double intersect(const SimSolid& s, double c, double sn, const double d[3], Entry& e) {
   if (s.shape == SimShape::box) {
     const double o[3] = {-s.cx * c - s.cy * sn, s.cx * sn - s.cy * c, 0.0};
     const double dl[3] = {d[0] * c + d[1] * sn, -d[0] * sn + d[1] * c, d[2]};
@@ -127,7 +148,9 @@ double intersect(const SimSolid& s, double c, double sn, const double d[3], doub
       if (t0 > t1) return -1;
     }
     if (axis < 0) return -1;  // origin inside
-    cos_inc = std::fabs(dl[axis]);
+    e.cos_inc = std::fabs(dl[axis]);
+    e.axis = axis;
+    e.lx = o[0] + t0 * dl[0], e.ly = o[1] + t0 * dl[1], e.z = t0 * dl[2];
     return t0;
   }
   if (s.shape == SimShape::cylinder) {
@@ -142,14 +165,14 @@ double intersect(const SimSolid& s, double c, double sn, const double d[3], doub
     const double z = t * d[2];
     if (z >= s.z0 && z <= s.z1) {
       const double nx = (t * d[0] - s.cx) / s.hx, ny = (t * d[1] - s.cy) / s.hx;
-      cos_inc = std::fabs(nx * d[0] + ny * d[1]);
+      e.cos_inc = std::fabs(nx * d[0] + ny * d[1]);
       return t;
     }
     if (z > s.z1 && d[2] < 0) {  // through the top cap
       const double tc = s.z1 / d[2];
       const double px = tc * d[0] - s.cx, py = tc * d[1] - s.cy;
       if (px * px + py * py <= s.hx * s.hx) {
-        cos_inc = std::fabs(d[2]);
+        e.cos_inc = std::fabs(d[2]);
         return tc;
       }
     }
@@ -162,8 +185,28 @@ double intersect(const SimSolid& s, double c, double sn, const double d[3], doub
   if (disc < 0) return -1;
   const double t = (-b - std::sqrt(disc)) / 2;
   if (t <= 0) return -1;
-  cos_inc = std::fabs(((t * d[0] - s.cx) * d[0] + (t * d[1] - s.cy) * d[1] + (t * d[2] - cz) * d[2]) / s.hx);
+  e.cos_inc = std::fabs(((t * d[0] - s.cx) * d[0] + (t * d[1] - s.cy) * d[1] + (t * d[2] - cz) * d[2]) / s.hx);
   return t;
+}
+
+// Is a facade hit on glass? Upper floors: windows in the middle half of each cell; the
+// ground floor: shop fronts and doors over most of it. Roofs and parapets are wall.
+bool on_glass(const SimSolid& s, const Entry& e) {
+  if (s.surface != SimSurface::facade || e.axis == 2 || e.axis < 0) return false;
+  const double along = e.axis == 0 ? e.ly + s.hy : e.lx + s.hx;
+  const double zl = e.z - s.z0;
+  if (zl > s.z1 - s.z0 - 0.8 || zl < 0) return false;
+  const double fu = std::fmod(along, s.cell_u) / s.cell_u;
+  const int floor = static_cast<int>(zl / s.cell_z);
+  const double fz = std::fmod(zl, s.cell_z) / s.cell_z;
+  if (floor == 0) return fu > 0.12 && fu < 0.88 && fz > 0.05 && fz < 0.78;
+  return fu > 0.25 && fu < 0.75 && fz > 0.3 && fz < 0.8;
+}
+
+// A uniform number in [0, 1) fixed by the ray and a key (porosity, glass): deterministic
+// without consuming the scan's random stream.
+double ray_hash(uint64_t seed, uint64_t ray, uint64_t key) {
+  return static_cast<double>(sim_mix(sim_mix(seed, ray), key) >> 11) * 0x1.0p-53;
 }
 
 // An annotated box with its yaw's cosine and sine.
@@ -201,6 +244,15 @@ double fast_normal(SimRng& rng) {
   return (sum - 2.0) * 1.7320508075688772;
 }
 
+// Intensity of a return: the surface's reflectance, half Lambertian in the incidence
+// angle, a mild fall-off with range and a log-normal gain (sigma 0.6: surface texture,
+// dirt, wetness), which spreads each material as widely as on real nuScenes scans.
+double return_intensity(double reflect, double cos_inc, double range, double max_range, SimRng& rng) {
+  const double gain = std::exp(0.6 * fast_normal(rng));
+  const double v = reflect * (0.5 + 0.5 * cos_inc) * (1.0 - 0.25 * range / max_range) * gain;
+  return std::round(std::clamp(v, 0.0, 255.0));
+}
+
 }  // namespace
 
 SimScan cast_lidar_scan(const LidarSpec& spec, const std::vector<SimSolid>& solids,
@@ -236,58 +288,106 @@ SimScan cast_lidar_scan(const LidarSpec& spec, const std::vector<SimSolid>& soli
   std::vector<float> ground_t(n_beam);
   for (int b = 0; b < n_beam; ++b) ground_t[b] = se[b] < -1e-6 ? static_cast<float>(-spec.sensor_height / se[b]) : 1e30f;
 
+  // A ray without a return, written as nuScenes writes it: just behind the sensor, on the
+  // line x = 0, z = 0.032 y, with a faint random intensity (as measured on real scans).
+  auto no_return = [&](int b) {
+    if (!spec.no_return_points) return;
+    const double y = -rng.uniform(0.065, 0.37);
+    const double inten = std::exp(rng.uniform(std::log(1.8), std::log(80.0)));
+    scan.points.push_back({0.0f, static_cast<float>(y), static_cast<float>(0.032 * y),
+                           static_cast<float>(std::round(inten)), static_cast<float>(b)});
+    scan.labels.push_back(0);
+  };
+  constexpr int kEgoHit = -2;
   for (int k = 0; k < n_az; ++k) {
     const double ca = caz[k], sa = saz[k];
     for (int b = 0; b < n_beam; ++b) {
       const double d[3] = {ce[b] * ca, ce[b] * sa, se[b]};
+      const uint64_t ray = static_cast<uint64_t>(k) * n_beam + b;
       double best = std::min<double>(spec.max_range, ground_t[b]);
-      int hit = -1;  // solid index; -1 ground (when best < max_range)
+      int hit = -1;  // solid index; -1 ground (when best < max_range); kEgoHit the ego's roof
       double hit_cos = std::fabs(se[b]);
-      for (int i = sbins.start[k]; i < sbins.start[k + 1]; ++i) {
+      bool glass = false;
+      if (spec.ego_body && se[b] < 0) {
+        const double t = kEgoRoofZ / se[b];
+        const double x = t * d[0], y = t * d[1];
+        if (std::fabs(x) < kEgoRoofHalfWidth && y > kEgoRoofBack && y < kEgoRoofFront &&
+            ray_hash(seed, ray, 0xE60ull) < kEgoRoofHit)
+          best = t, hit = kEgoHit;
+      }
+      for (int i = sbins.start[k]; hit != kEgoHit && i < sbins.start[k + 1]; ++i) {
         if (sbins.dmin[i] > best * ce[b]) break;
         const int si = sbins.item[i];
         const SimSolid& s = solids[si];
-        double cos_inc = 0;
-        const double t = intersect(s, sc[si], ss[si], d, cos_inc);
+        Entry e;
+        const double t = intersect(s, sc[si], ss[si], d, e);
         if (t <= 0 || t >= best) continue;
-        // Tree crowns are porous: a share of the rays goes through the foliage.
-        if (s.shape == SimShape::sphere &&
-            (sim_mix(sim_mix(seed, static_cast<uint64_t>(k * n_beam + b)), sbins.item[i]) >> 11) * 0x1.0p-53 > 0.7)
-          continue;
-        best = t, hit = sbins.item[i], hit_cos = cos_inc;
+        // Foliage and fences are porous: a share of the rays passes through.
+        if (s.porosity > 0 && ray_hash(seed, ray, static_cast<uint64_t>(si)) < s.porosity) continue;
+        best = t, hit = si, hit_cos = e.cos_inc, glass = on_glass(s, e);
       }
-      const bool ground_hit = hit < 0 && best < spec.max_range;
-      if (hit < 0 && !ground_hit) continue;  // no return within range
-      const double u_drop = rng.uniform();
-      if (best < spec.min_range) continue;
-      // Dropout: random, at grazing incidence, and on far dark ground.
-      double p_drop = spec.dropout + (hit_cos < 0.06 ? 0.5 : 0.0);
-      if (ground_hit) p_drop += 0.35 * (best / spec.max_range) * (best / spec.max_range);
-      if (u_drop < p_drop) continue;
-      const double noise = spec.range_noise * fast_normal(rng);
-      double r = best + noise;
+      const bool ground_hit = hit == -1 && best < spec.max_range;
+      if (hit == -1 && !ground_hit) {  // no return within range
+        no_return(b);
+        continue;
+      }
       unsigned char label = 0;
       float reflect = 0;
       int owner = -1;
-      if (u_drop > 1 - 0.0006) r = rng.uniform(spec.min_range, best);  // spurious return: noise
-      double p[3] = {r * d[0], r * d[1], r * d[2]};
-      if (u_drop > 1 - 0.0006) {
-        label = 0, reflect = 2;
+      float lift = 0;
+      if (hit == kEgoHit) {
+        label = kSegEgo, reflect = kEgoReflect;
       } else if (hit >= 0) {
         label = solids[hit].label, reflect = solids[hit].reflect, owner = solids[hit].owner;
-        if (owner >= 0) frames[owner].clamp_into(p);
       } else {
-        ground(best * d[0], best * d[1], label, reflect);
+        ground(best * d[0], best * d[1], label, reflect, lift);
+        if (lift != 0) best = (spec.sensor_height - lift) / -se[b];  // uneven ground, one correction step
+      }
+      if (glass) {  // glass: mostly no return; now and then the room behind it answers
+        const double u = ray_hash(seed, ray, 0x61A55ull);
+        if (u > kGlassInterior) {
+          no_return(b);
+          continue;
+        }
+        best += 1.0 + 3.0 * u / kGlassInterior;
+        reflect *= 0.6f;
+      }
+      const double u_drop = rng.uniform();
+      if (best < spec.min_range) {
+        no_return(b);
+        continue;
+      }
+      // Dropout: random, at grazing incidence, on dark surfaces (more with range), on far
+      // ground, and on the ego's roof (dark paint seen edge-on).
+      const double far = best / spec.max_range;
+      double p_drop = spec.dropout + std::max(0.0, 0.6 * (1.0 - hit_cos / 0.1));
+      if (hit >= 0 && reflect < kDarkReflect) p_drop += kDarkDropout * (1.0 - reflect / kDarkReflect) * std::sqrt(far);
+      if (ground_hit) p_drop += 0.35 * far * far;
+      if (u_drop < p_drop) {
+        no_return(b);
+        continue;
+      }
+      const double noise = spec.range_noise * fast_normal(rng);
+      double r = best + noise;
+      const bool spurious = u_drop > 1 - 0.0006;
+      if (spurious) r = rng.uniform(spec.min_range, best);  // spurious return: noise
+      double p[3] = {r * d[0], r * d[1], r * d[2]};
+      if (spurious) {
+        label = 0, reflect = 2, owner = -1;
+      } else if (owner >= 0) {
+        frames[owner].clamp_into(p);
       }
       bool keep = true;
       for (int i = bbins.start[k]; keep && i < bbins.start[k + 1]; ++i)
         if (bbins.item[i] != owner && frames[bbins.item[i]].inside_grown(p[0], p[1], p[2], kGrow)) keep = false;
-      if (!keep) continue;
+      if (!keep) {
+        no_return(b);
+        continue;
+      }
       if (owner >= 0) ++scan.box_points[owner];
-      const double gain = std::max(0.2, 1.0 + 0.15 * fast_normal(rng));
-      const double inten = reflect * (0.3 + 0.7 * hit_cos) * (1.0 - 0.25 * best / spec.max_range) * gain;
       scan.points.push_back({static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2]),
-                             static_cast<float>(std::round(std::clamp(inten, 0.0, 255.0))), static_cast<float>(b)});
+                             static_cast<float>(return_intensity(reflect, hit_cos, best, spec.max_range, rng)),
+                             static_cast<float>(b)});
       scan.labels.push_back(label);
     }
   }
@@ -315,8 +415,8 @@ SimScan cast_lidar_scan(const LidarSpec& spec, const std::vector<SimSolid>& soli
       for (int b : beams) {
         const double d[3] = {ce[b] * caz[k], ce[b] * saz[k], se[b]};
         for (int si : parts[j]) {
-          double cos_inc = 0;
-          const double t = intersect(solids[si], sc[si], ss[si], d, cos_inc);
+          Entry e;
+          const double t = intersect(solids[si], sc[si], ss[si], d, e);
           if (t > spec.min_range && t < spec.max_range && t < ground_t[b]) {
             ++scan.box_unoccluded[j];
             break;

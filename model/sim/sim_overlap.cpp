@@ -36,8 +36,8 @@ Rect actor_rect(const SimActor& a, double t) {
 }
 
 // Background solids that stand on the ground where an actor could be; tree crowns are
-// above head height and are left out.
-bool solid_blocks(const SimSolid& s) { return s.shape != SimShape::sphere && s.z0 < 0.5; }
+// above head height and sidewalk slabs are walked on, so both are left out.
+bool solid_blocks(const SimSolid& s) { return !s.walkable && s.z0 < 0.5; }
 
 Rect solid_rect(const SimSolid& s) {
   return make_rect(s.cx, s.cy, s.shape == SimShape::box ? s.yaw : 0.0, s.hx, s.shape == SimShape::box ? s.hy : s.hx);

@@ -37,7 +37,7 @@ void build_sidewalk(SimWorld& w, SimRng& rng, int side, const SimSpan& span, dou
   const double walk = side < 0 ? r.walk_right : r.walk_left;
   const double lo = inner + side * 0.9, hi = inner + side * (walk - 0.45);  // clear of the curb strip
   auto band_v = [&](double t) { return lo + (hi - lo) * t; };
-  const double density = rng.uniform(0.03, 0.12);  // single walkers per metre of sidewalk
+  const double density = w.quiet ? rng.uniform(0.01, 0.05) : rng.uniform(0.03, 0.12);  // walkers per metre
   const int singles = static_cast<int>(density * (span.u_hi - span.u_lo));
   for (int i = 0; i < singles; ++i) {
     const double t = rng.uniform();
@@ -52,7 +52,7 @@ void build_sidewalk(SimWorld& w, SimRng& rng, int side, const SimSpan& span, dou
                  "pedestrian.standing");
     }
   }
-  const int groups = rng.range(1, 4);
+  const int groups = w.quiet ? rng.range(0, 1) : rng.range(1, 4);
   for (int g = 0; g < groups; ++g) {
     const bool moving = rng.chance(0.5);
     const double speed = moving ? rng.uniform(0.8, 1.3) : 0.0;
@@ -60,7 +60,7 @@ void build_sidewalk(SimWorld& w, SimRng& rng, int side, const SimSpan& span, dou
     const double u = w.ego_u0 + rng.uniform(-40, 60);
     add_group(w, rng, u, band_v(rng.uniform(0.2, 0.8)), rng.range(2, 6), dir * speed, 0, std::fabs(hi - lo));
   }
-  if (rng.chance(0.5)) {  // bicycle rack near the buildings: parked bikes across the sidewalk
+  if (rng.chance(w.quiet ? 0.2 : 0.5)) {  // bicycle rack near the buildings: parked bikes across the sidewalk
     double u = w.ego_u0 + rng.uniform(-30, 50);
     const int n = rng.range(3, 8);
     for (int i = 0; i < n; ++i) {

@@ -18,8 +18,9 @@ struct Density {
   double gap_lo = 10, gap_hi = 30;
 };
 
-Density draw_density(SimRng& rng) {
+Density draw_density(SimRng& rng, bool quiet) {
   const double p = rng.uniform();
+  if (quiet) return p < 0.5 ? Density{true, 0, 0} : Density{false, 60, 160};
   if (p < 0.20) return {true, 0, 0};
   if (p < 0.40) return {false, 5, 18};
   if (p < 0.65) return {false, 18, 50};
@@ -100,7 +101,7 @@ void build_parked_rows(SimWorld& w, SimRng& rng, int side, const SimSpan& span) 
   const double v = sim_curb(r, side) - side * 1.25;
   const double yaw0 = side < 0 ? 0.0 : kPi;
   double u = span.u_lo + rng.uniform(0, 6);
-  const double p_empty = rng.uniform(0.1, 0.7);
+  const double p_empty = w.quiet ? rng.uniform(0.85, 0.98) : rng.uniform(0.1, 0.7);
   // A no-parking stretch (driveway, hydrant, loading zone) near the ego now and then.
   const bool clear_zone = rng.chance(0.45);
   const double clear_lo = w.ego_u0 + rng.uniform(-30, -10);
@@ -181,7 +182,7 @@ void build_vehicles(SimWorld& w, SimRng& rng) {
       fill_queue(w, rng, v, -1, r.u_junction + r.half_cross + 4.6, rng.range(0, 6), span.u_hi + 40);
       const double speed = rng.uniform(5, 12);
       fill_lane(w, rng, v, -1, speed, span.u_lo - speed * T, r.u_junction - r.half_cross - 8 - speed * T,
-                draw_density(rng), false);
+                draw_density(rng, w.quiet), false);
     }
     const int cross_lanes = r.half_cross >= 7.2 ? 2 : 1;  // cross traffic flows through the junction
     for (int dir = -1; dir <= 1; dir += 2) {
@@ -203,14 +204,14 @@ void build_vehicles(SimWorld& w, SimRng& rng) {
       const bool curb = j == r.lanes_same - 1;
       if (j == ego_lane) {  // same speed as the ego: a fixed headway ahead and behind
         const double speed = w.ego_speed;
-        const Density d = draw_density(rng);
-        if (rng.chance(0.88)) {
-          const double lead = w.ego_u0 + kEgoFront + rng.uniform(2, 34);
+        const Density d = draw_density(rng, w.quiet);
+        if (rng.chance(w.quiet ? 0.5 : 0.88)) {
+          const double lead = w.ego_u0 + kEgoFront + (w.quiet ? rng.uniform(20, 60) : rng.uniform(2, 34));
           const Density ahead{false, d.empty ? 30 : d.gap_lo, d.empty ? 90 : d.gap_hi};
           fill_lane(w, rng, v, +1, speed, lead, span.u_hi + 20, ahead, curb, true);
         }
-        if (rng.chance(0.7)) {
-          const double back = w.ego_u0 - kEgoRear - rng.uniform(3, 25);
+        if (rng.chance(w.quiet ? 0.3 : 0.7)) {
+          const double back = w.ego_u0 - kEgoRear - (w.quiet ? rng.uniform(15, 40) : rng.uniform(3, 25));
           double u = back;
           while (u > span.u_lo - 20) {
             SimActor a = make_sim_actor(rng.chance(0.85) ? "car" : "truck", rng);
@@ -222,12 +223,12 @@ void build_vehicles(SimWorld& w, SimRng& rng) {
         continue;
       }
       const double speed = std::max(0.0, w.ego_speed + rng.uniform(-4, 4));
-      fill_lane(w, rng, v, +1, speed, span.u_lo - 20 - speed * T, span.u_hi + 20, draw_density(rng), curb);
+      fill_lane(w, rng, v, +1, speed, span.u_lo - 20 - speed * T, span.u_hi + 20, draw_density(rng, w.quiet), curb);
     }
     for (int j = 0; j < r.lanes_opp; ++j) {
       const double v = (j + 0.5) * r.lane_width;
       const double speed = rng.uniform(4, 13);
-      fill_lane(w, rng, v, -1, speed, span.u_lo - 20, span.u_hi + 20 + speed * T, draw_density(rng), false);
+      fill_lane(w, rng, v, -1, speed, span.u_lo - 20, span.u_hi + 20 + speed * T, draw_density(rng, w.quiet), false);
     }
     if (r.junction) {  // green for the main road: cross traffic waits beyond the crossings
       const int cross_lanes = r.half_cross >= 7.2 ? 2 : 1;
@@ -249,7 +250,7 @@ void build_vehicles(SimWorld& w, SimRng& rng) {
     }
   }
   for (int side = -1; side <= 1; side += 2) build_parked_rows(w, rng, side, span);
-  if (rng.chance(0.4)) build_work_site(w, rng);
+  if (rng.chance(w.quiet ? 0.15 : 0.4)) build_work_site(w, rng);
 }
 
 void build_traffic(SimWorld& w, SimRng& rng) {

@@ -1,5 +1,5 @@
 // Procedural street layout (lanes, parking, cycle tracks, sidewalks, junction), the
-// background along it (buildings, walls, poles, trees, hedges) and the ground surfaces.
+// buildings and yards along it, and the ground surfaces (labels, intensity, terrain height).
 #include <algorithm>
 #include <cmath>
 
@@ -10,75 +10,29 @@ namespace model {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr unsigned char kSegDriveable = 24, kSegFlatOther = 25, kSegSidewalk = 26, kSegTerrain = 27,
-                        kSegManmade = 28, kSegVegetation = 30;
 
-SimSolid box_solid(double cx, double cy, double yaw, double hx, double hy, double z0, double z1, unsigned char label,
-                   float reflect) {
-  SimSolid s;
-  s.shape = SimShape::box;
-  s.cx = cx, s.cy = cy, s.yaw = yaw, s.hx = hx, s.hy = hy, s.z0 = z0, s.z1 = z1;
-  s.label = label, s.reflect = reflect;
-  return s;
-}
-
-SimSolid cylinder_solid(double cx, double cy, double r, double z0, double z1, unsigned char label, float reflect) {
-  SimSolid s = box_solid(cx, cy, 0, r, r, z0, z1, label, reflect);
-  s.shape = SimShape::cylinder;
-  return s;
-}
-
-SimSolid sphere_solid(double cx, double cy, double cz, double r, unsigned char label, float reflect) {
-  SimSolid s = box_solid(cx, cy, 0, r, r, cz - r, cz + r, label, reflect);
-  s.shape = SimShape::sphere;
-  return s;
-}
-
-bool in_cross_street(const SimRoad& r, double u, double margin) {
-  return r.junction && std::fabs(u - r.u_junction) < r.half_cross + margin;
-}
-
-void add_tree(SimWorld& w, SimRng& rng, double u, double v) {
-  const double crown_r = rng.uniform(1.2, 2.6);
-  const double crown_bottom = rng.uniform(2.4, 3.4);
-  w.statics.push_back(cylinder_solid(u, v, rng.uniform(0.12, 0.22), 0, crown_bottom + 0.5 * crown_r, kSegVegetation,
-                                     static_cast<float>(rng.uniform(8, 18))));
-  w.statics.push_back(sphere_solid(u, v, crown_bottom + crown_r, crown_r, kSegVegetation,
-                                   static_cast<float>(rng.uniform(5, 15))));
-}
-
-// Street furniture on the sidewalk's curb strip: lights, signs and trees.
-void build_curb_strip(SimWorld& w, SimRng& rng, int side, const SimSpan& span) {
-  const SimRoad& r = w.road;
-  const double track = side < 0 ? r.track_right : r.track_left;
-  const double v = sim_curb(r, side) + side * (track + 0.45);
-  double u = span.u_lo + rng.uniform(0, 10);
-  while (u < span.u_hi) {
-    if (!in_cross_street(r, u, 1.5)) {
-      const double p = rng.uniform();
-      if (p < 0.45) {  // street light
-        const double hgt = rng.uniform(6, 9);
-        w.statics.push_back(cylinder_solid(u, v, 0.12, 0, hgt, kSegManmade, static_cast<float>(rng.uniform(30, 60))));
-        w.statics.push_back(box_solid(u, v - side * 0.8, 0, 0.3, 0.8, hgt - 0.25, hgt, kSegManmade, 40));
-      } else if (p < 0.6) {  // sign post
-        w.statics.push_back(cylinder_solid(u, v, 0.05, 0, 2.6, kSegManmade, 40));
-        w.statics.push_back(box_solid(u, v, 0, 0.03, 0.35, 2.0, 2.7, kSegManmade, static_cast<float>(rng.uniform(100, 200))));
-      } else if (p < 0.92) {
-        add_tree(w, rng, u, v);
-      }
-    }
-    u += rng.uniform(7, 18);
-  }
-  if (r.junction) {  // traffic lights at the four corners
-    for (int k = -1; k <= 1; k += 2) {
-      const double uc = r.u_junction + k * (r.half_cross + 0.6);
-      w.statics.push_back(cylinder_solid(uc, v, 0.1, 0, 4.5, kSegManmade, 45));
-      w.statics.push_back(box_solid(uc, v, 0, 0.2, 0.2, 3.5, 4.5, kSegManmade, 35));
-    }
+// A building's street face: 1-4 segments with their own setback (recesses, entrances),
+// each a facade box (windows, doors, shop fronts), with an occasional low wall or fence.
+void add_building(SimWorld& w, SimRng& rng, double u_mid, double width, double front, int side, double setback) {
+  const double depth = rng.uniform(8, 20);
+  const double height = rng.uniform(5, 28);
+  const float reflect = static_cast<float>(rng.uniform(8, 55));
+  const float cell_u = static_cast<float>(rng.uniform(2.4, 4.2)), cell_z = static_cast<float>(rng.uniform(3.0, 3.8));
+  const int segments = width < 10 ? 1 : rng.range(1, 4);
+  const double seg_w = width / segments;
+  for (int k = 0; k < segments; ++k) {
+    const double recess = (k > 0 && rng.chance(0.5)) ? rng.uniform(0.4, 2.0) : 0.0;
+    const double seg_h = rng.chance(0.3) ? height * rng.uniform(0.5, 1.0) : height;
+    const double uc = u_mid - width / 2 + seg_w * (k + 0.5);
+    const double d0 = setback + recess;
+    SimSolid f = sim_box(uc, front + side * (d0 + (depth - recess) / 2), 0, seg_w / 2 - 0.03, (depth - recess) / 2, 0,
+                         seg_h, kSegManmade, reflect);
+    f.surface = SimSurface::facade, f.cell_u = cell_u, f.cell_z = cell_z;
+    w.statics.push_back(f);
   }
 }
 
-// Buildings, yards with walls, hedges and alleys behind the sidewalk.
+// Buildings, yards with walls or fences, hedges, open lots and alleys behind the sidewalk.
 void build_frontage(SimWorld& w, SimRng& rng, int side, const SimSpan& span) {
   const SimRoad& r = w.road;
   const double front = sim_walk_outer(r, side) + side * rng.uniform(0.0, 2.5);
@@ -98,34 +52,53 @@ void build_frontage(SimWorld& w, SimRng& rng, int side, const SimSpan& span) {
         width = hi - lo, u_mid = (lo + hi) / 2;
       }
     }
+    const double lo = u_mid - width / 2, hi = u_mid + width / 2;
     const double kind = rng.uniform();
-    if (kind < 0.12) {  // alley
+    if (kind < 0.10) {  // alley
       u += rng.uniform(2, 8) - width;
       continue;
     }
-    const double depth = rng.uniform(8, 20);
-    const double height = rng.uniform(5, 28);
-    double setback = 0;
-    if (kind < 0.32) {  // yard: wall on the frontage, trees or a hedge, house set back
-      setback = rng.uniform(4, 9);
-      const double wall_h = rng.uniform(0.9, 2.4);
-      w.statics.push_back(box_solid(u_mid, front + side * 0.15, 0, width / 2 - 0.1, 0.15, 0, wall_h, kSegManmade,
-                                    static_cast<float>(rng.uniform(15, 40))));
-      if (rng.chance(0.6)) {
-        for (double t = u_mid - width / 2 + 2; t < u_mid + width / 2 - 1; t += rng.uniform(4, 8))
-          add_tree(w, rng, t, front + side * (setback * 0.5 + 0.3));
-      } else {
-        w.statics.push_back(box_solid(u_mid, front + side * 1.2, 0, width / 2 - 0.5, 0.5, 0, rng.uniform(0.8, 1.6),
-                                      kSegVegetation, 12));
+    if (kind < 0.24) {  // open lot: rough terrain, bushes and a few trees, often fenced
+      if (rng.chance(0.6)) add_fence(w, rng, lo + 0.3, hi - 0.3, front + side * 0.1);
+      for (double t = lo + rng.uniform(1, 4); t < hi - 1; t += rng.uniform(2, 7)) {
+        const double dv = rng.uniform(1.5, 14);
+        if (rng.chance(0.3)) add_tree(w, rng, t, front + side * dv);
+        else add_bush(w, rng, t, front + side * dv);
       }
-    } else if (kind < 0.45) {  // hedge in front of the building
+      continue;
+    }
+    double setback = 0;
+    if (kind < 0.42) {  // yard: a wall or a fence on the frontage, trees or a hedge, house set back
+      setback = rng.uniform(4, 9);
+      if (rng.chance(0.5)) {
+        const double wall_h = rng.chance(0.5) ? rng.uniform(0.4, 0.9) : rng.uniform(0.9, 2.4);
+        w.statics.push_back(sim_box(u_mid, front + side * 0.15, 0, width / 2 - 0.1, 0.15, 0, wall_h, kSegManmade,
+                                    static_cast<float>(rng.uniform(15, 40))));
+      } else {
+        add_fence(w, rng, lo + 0.1, hi - 0.1, front + side * 0.1);
+      }
+      if (rng.chance(0.6)) {
+        for (double t = lo + 2; t < hi - 1; t += rng.uniform(4, 8)) {
+          if (rng.chance(0.6)) add_tree(w, rng, t, front + side * (setback * 0.5 + 0.3));
+          else add_bush(w, rng, t, front + side * rng.uniform(1.0, setback - 1.0));
+        }
+      } else {
+        add_hedge(w, rng, lo + 0.5, hi - 0.5, front + side * 1.2, 0.5);
+      }
+    } else if (kind < 0.55) {  // hedge or low wall in front of the building
       setback = rng.uniform(1.2, 2.5);
-      w.statics.push_back(box_solid(u_mid, front + side * 0.45, 0, width / 2 - 0.3, 0.4, 0, rng.uniform(0.7, 1.4),
-                                    kSegVegetation, static_cast<float>(rng.uniform(8, 16))));
+      if (rng.chance(0.7)) {
+        add_hedge(w, rng, lo + 0.3, hi - 0.3, front + side * 0.45, 0.4);
+      } else {
+        w.statics.push_back(sim_box(u_mid, front + side * 0.2, 0, width / 2 - 0.3, 0.2, 0, rng.uniform(0.4, 0.8),
+                                    kSegManmade, static_cast<float>(rng.uniform(15, 40))));
+      }
+    } else if (rng.chance(0.25)) {  // bushes along the facade
+      setback = rng.uniform(0.8, 2.0);
+      for (double t = lo + 1; t < hi - 1; t += rng.uniform(1.5, 4)) add_bush(w, rng, t, front + side * 0.5);
     }
     const double gap = rng.chance(0.3) ? rng.uniform(0.5, 3) : 0.05;
-    w.statics.push_back(box_solid(u_mid, front + side * (setback + depth / 2), 0, width / 2 - gap / 2, depth / 2, 0,
-                                  height, kSegManmade, static_cast<float>(rng.uniform(15, 50))));
+    add_building(w, rng, u_mid, width - gap, front, side, setback);
   }
 }
 
@@ -144,24 +117,30 @@ void build_background(SimWorld& w, SimRng& rng) {
     build_curb_strip(w, rng, side, span);
     build_frontage(w, rng, side, span);
   }
+  build_walk_slabs(w, span);
+  // Everything stands on the ground where it is (the crown, a rising verge).
+  for (SimSolid& s : w.statics) {
+    const double lift = sim_ground_lift(w.road, s.cx, s.cy);
+    s.z0 += lift, s.z1 += lift;
+  }
 }
 
 unsigned char sim_ground_label(const SimRoad& r, double u, double v) {
   if (v >= r.v_right && v <= r.v_left) return kSegDriveable;
-  if (in_cross_street(r, u, 0)) return kSegDriveable;
+  if (sim_in_cross_street(r, u, 0)) return kSegDriveable;
   const int side = v < 0 ? -1 : 1;
   const double d = (v - sim_curb(r, side)) * side;
   const double track = side < 0 ? r.track_right : r.track_left;
   const double walk = side < 0 ? r.walk_right : r.walk_left;
   if (d <= track) return kSegFlatOther;
   if (d <= track + walk) return kSegSidewalk;
-  if (in_cross_street(r, u, walk)) return kSegSidewalk;
+  if (sim_in_cross_street(r, u, walk)) return kSegSidewalk;
   return kSegTerrain;
 }
 
 float sim_ground_reflect(const SimRoad& r, double u, double v) {
   const unsigned char label = sim_ground_label(r, u, v);
-  if (label != kSegDriveable) return label == kSegSidewalk ? 20.f : (label == kSegFlatOther ? 14.f : 9.f);
+  if (label != kSegDriveable) return label == kSegSidewalk ? 26.f : (label == kSegFlatOther ? 20.f : 14.f);
   // Paint: lane lines dashed 3 m in 9 m, a double centre line, stop lines and zebra stripes.
   for (double dv : r.dashed_v)
     if (std::fabs(v - dv) < 0.08 && std::fmod(std::fabs(u) + 1000.0, 9.0) < 3.0) return 70.f;
@@ -171,7 +150,26 @@ float sim_ground_reflect(const SimRoad& r, double u, double v) {
     if (du > 0.5 && du < 3.5 && v > r.v_right && v < r.v_left && std::fmod(v + 1000.0, 1.0) < 0.5) return 80.f;
     if (du > 4.0 && du < 4.4) return 75.f;
   }
-  return 7.f;
+  return 14.f;
+}
+
+bool sim_on_raised_walk(const SimRoad& r, double u, double v) {
+  const unsigned char label = sim_ground_label(r, u, v);
+  return label == kSegSidewalk || label == kSegFlatOther;
+}
+
+double sim_ground_lift(const SimRoad& r, double u, double v) {
+  // The road's crown: it falls from the centre line to the curbs (drainage), measured from
+  // the ego's lane; beyond the curbs the ground keeps the curb's level.
+  const double vc = std::clamp(v, r.v_right, r.v_left);
+  const double crown = -r.crown * (std::fabs(vc) - std::fabs(r.crown_ref));
+  if (sim_ground_label(r, u, v) != kSegTerrain) return crown;
+  const int side = v < 0 ? -1 : 1;
+  const double beyond = std::max(0.0, (v - sim_walk_outer(r, side)) * side);
+  // Bumps: a few incommensurate waves, smooth over a metre, zero mean.
+  const double bumps = r.roughness * (0.6 * std::sin(1.7 * u + 0.3 * v) * std::sin(1.3 * v - 0.4 * u) +
+                                      0.4 * std::sin(0.53 * u + 2.1) * std::cos(0.71 * v + 0.7));
+  return crown + std::min(1.2, r.verge_slope * beyond) + bumps;
 }
 
 SimWorld build_sim_world(uint64_t seed, int scene_index, int frames) {
@@ -216,9 +214,18 @@ SimWorld build_sim_world(uint64_t seed, int scene_index, int frames) {
   w.gx0 = rng.uniform(300, 2000);
   w.gy0 = rng.uniform(600, 1800);
 
+  w.quiet = rng.chance(0.3);
+  r.crown = rng.uniform(0.0, 0.04);
+  r.sag = rng.chance(0.6) ? rng.uniform(-4e-4, 4e-4) : 0.0;
+  r.crown_ref = std::clamp(w.ego_v, r.v_right, r.v_left);
+  r.verge_slope = rng.chance(0.4) ? rng.uniform(0.02, 0.15) : 0.0;
+  r.roughness = rng.uniform(0.01, 0.08);
+
   build_background(w, rng);
   build_traffic(w, rng);
+  build_barriers(w, rng);
   remove_overlaps(w);
+  settle_actors(w);
   return w;
 }
 

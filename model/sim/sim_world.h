@@ -14,6 +14,10 @@ enum class SimShape : unsigned char { box, cylinder, sphere };
 // A solid the LiDAR can hit. Box: upright, centre (cx, cy), half length hx along yaw,
 // half width hy across, z in [z0, z1]. Cylinder: vertical, radius hx, z in [z0, z1].
 // Sphere: centre (cx, cy, (z0 + z1) / 2), radius hx.
+// Facade: a box whose vertical faces carry a grid of windows (glass: most rays give no
+// return, some return from the room behind) and, on the ground floor, doors and shop fronts.
+enum class SimSurface : unsigned char { plain, facade };
+
 struct SimSolid {
   SimShape shape = SimShape::box;
   double cx = 0, cy = 0, yaw = 0;
@@ -22,6 +26,10 @@ struct SimSolid {
   unsigned char label = 0;  // nuScenes lidarseg category index
   float reflect = 0;        // base intensity, 0..255
   int owner = -1;           // annotated box index within the frame; -1 = background
+  float porosity = 0;       // share of rays that pass through (foliage, fences)
+  bool walkable = false;    // a raised ground slab (sidewalk): actors stand on it, not in it
+  SimSurface surface = SimSurface::plain;
+  float cell_u = 3.0f, cell_z = 3.2f;  // facade: window pitch along the face and floor height
 };
 
 // One solid of an actor's body in the actor frame (x along its length, y left, z up).
@@ -38,6 +46,7 @@ struct SimActor {
   double l = 0, w = 0, h = 0;
   double u0 = 0, v0 = 0, yaw = 0;
   double vu = 0, vv = 0;
+  double z_base = 0;           // ground height under the actor (a raised sidewalk)
   std::vector<SimPart> parts;  // inside the box l x w x h
 };
 
@@ -52,6 +61,11 @@ struct SimRoad {
   bool junction = false;
   double u_junction = 0, half_cross = 0;  // cross street u in [u_junction +- half_cross]
   std::vector<double> dashed_v;           // lane lines (dashed) at these v
+  double verge_slope = 0;                 // terrain beyond the sidewalks rises this much per metre
+  double roughness = 0;                   // amplitude of the terrain's bumps (m)
+  double crown = 0;                       // cross slope: the road falls this much per metre from v = 0
+  double crown_ref = 0;                   // v where the ground is at z = 0 (the ego's lane)
+  double sag = 0;                         // vertical curve: + sag (valley), - crest (1/m)
 };
 
 struct SimWorld {
@@ -59,6 +73,7 @@ struct SimWorld {
   int frames = 0;
   double dt = 0.5;  // keyframes are 0.5 s apart, as in nuScenes
   std::string kind;  // "street" | "junction_red" | "junction_green"
+  bool quiet = false;  // light traffic: lanes empty or sparse, few parked cars, no close leader
   SimRoad road;
   std::vector<SimSolid> statics;  // background, road frame
   std::vector<SimActor> actors;

@@ -7,3 +7,4 @@ sl_add_test(NAME net_train_tests SOURCES test_train_tiny.cpp LIBS sl_net ${TORCH
 # Reuse sl_net's precompiled torch header (saves ~20 s per test source).
 target_precompile_headers(net_unit_tests REUSE_FROM sl_net)
 target_precompile_headers(net_train_tests REUSE_FROM sl_net)
+sl_add_test(NAME net_augment_tests SOURCES test_augment.cpp LIBS sl_net LABELS net)

@@ -1,0 +1,167 @@
+// Realism statistics: the ground rule, points in boxes and clutter on hand-made scans, the
+// comparison on two tiny simulated dataroots, and (when the real keyframe is present beside
+// the repository) the numbers of the real nuScenes keyframe.
+#include "model/analysis/realism.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <random>
+#include <string>
+
+#include "model/dataset.h"
+#include "model/sim/simulator.h"
+
+namespace {
+
+using model::Box;
+using model::LidarPoint;
+using model::Scene;
+
+Scene flat_scan_with_box() {
+  Scene s;
+  s.sample_token = "hand";
+  // A flat ground at z = -1.8 over a 20 x 20 m patch, 0.5 m grid, ring by row.
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j)
+      s.points.push_back({-10.0f + 0.5f * i, -10.0f + 0.5f * j, -1.8f, 5.0f, float(j % 32)});
+  // 100 points on a car-sized box at (5, 5) and 100 on a wall (no box) at x = -8.
+  for (int k = 0; k < 100; ++k) s.points.push_back({5.0f + 0.01f * k, 5.0f, -1.0f, 30.0f, 20.0f});
+  for (int k = 0; k < 100; ++k) s.points.push_back({-8.0f, -5.0f + 0.05f * k, 0.5f, 60.0f, 25.0f});
+  Box car;
+  car.cls = model::ObjectClass::car;
+  car.category = "vehicle.car";
+  car.x = 5.5, car.y = 5.0, car.z = -1.0, car.l = 4.0, car.w = 2.0, car.h = 1.6;
+  s.boxes.push_back(car);
+  return s;
+}
+
+TEST(Realism, GroundRuleSharesAndObjectsOnAHandMadeScan) {
+  const Scene s = flat_scan_with_box();
+  const auto k = model::measure_keyframe_realism(s);
+  const double n = 1800;
+  EXPECT_EQ(k.points, 1800);
+  EXPECT_NEAR(k.ground_share, 1600 / n, 1e-9);   // every ground point, nothing above it
+  EXPECT_NEAR(k.in_box_share, 100 / n, 1e-9);    // the car's points
+  EXPECT_NEAR(k.clutter_share, 100 / n, 1e-9);   // the wall: above the ground, in no box
+  ASSERT_EQ(k.objects.size(), 1u);
+  EXPECT_EQ(k.objects[0].points, 100);
+  EXPECT_EQ(k.objects[0].group, 0);
+  double sum = 0;
+  for (double v : k.height_share) sum += v;
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+  sum = 0;
+  for (double v : k.intensity_share) sum += v;
+  EXPECT_NEAR(sum, 1.0, 1e-9);
+}
+
+TEST(Realism, GroundFollowsEachCellNotOnePlane) {
+  // A slope: z rises 0.5 m per 4 m; the per-cell rule keeps all of it as ground.
+  Scene s;
+  s.sample_token = "slope";
+  for (int i = 0; i < 80; ++i)
+    for (int j = 0; j < 10; ++j) s.points.push_back({0.25f * i, 0.3f * j, -1.8f + 0.125f * 0.25f * i, 5, 0});
+  EXPECT_NEAR(model::measure_keyframe_realism(s).ground_share, 1.0, 1e-9);
+}
+
+TEST(Realism, EmptyScanIsRefusedByName) {
+  Scene s;
+  s.sample_token = "empty-one";
+  try {
+    model::measure_keyframe_realism(s);
+    FAIL() << "no throw";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("empty-one"), std::string::npos);
+  }
+}
+
+TEST(Realism, BandVerdictsFollowTheRealNumber) {
+  std::vector<model::KeyframeRealism> sim;
+  for (int i = 0; i < 20; ++i) {
+    Scene s = flat_scan_with_box();
+    // Vary the wall: 50..145 points, so clutter spans a band.
+    s.points.resize(1700 + 5 * i + 50);
+    sim.push_back(model::measure_keyframe_realism(s));
+  }
+  Scene real = flat_scan_with_box();
+  for (int k = 0; k < 2000; ++k) real.points.push_back({-9.0f, 9.0f, 3.0f, 200.0f, 31.0f});  // far more clutter
+  const auto r = model::compare_realism(sim, {model::measure_keyframe_realism(real)});
+  bool seen = false;
+  for (const auto& st : r.stats) {
+    if (st.name != "clutter_share") continue;
+    seen = true;
+    EXPECT_TRUE(st.available);
+    EXPECT_LT(st.p5, st.p95);
+    EXPECT_GT(st.real, st.p95);
+    EXPECT_FALSE(st.inside);
+  }
+  EXPECT_TRUE(seen);
+  const auto same = model::compare_realism(sim, {sim[10]});
+  for (const auto& st : same.stats)
+    if (st.name == "clutter_share" || st.name == "in_box_share") EXPECT_TRUE(st.inside) << st.name;
+  EXPECT_THROW(model::compare_realism({}, sim), std::invalid_argument);
+}
+
+struct TinyRoot {
+  std::filesystem::path path;
+  TinyRoot(uint64_t seed, const std::string& tag) {
+    path = std::filesystem::temp_directory_path() / ("sl_realism_" + tag + "_" + std::to_string(std::random_device{}()));
+    model::SimOptions o;
+    o.out_dir = path.string();
+    o.scenes = 1, o.frames = 3, o.seed = seed, o.val_fraction = 0;
+    model::simulate_dataset(o);
+  }
+  ~TinyRoot() {
+    std::error_code ec;
+    std::filesystem::remove_all(path, ec);
+  }
+};
+
+std::vector<model::KeyframeRealism> measure_root(const std::string& root) {
+  model::LoadOptions lo;
+  lo.dataroot = root;
+  model::Dataset ds = model::load_dataset(lo);
+  std::vector<model::KeyframeRealism> out;
+  for (auto& s : ds.keyframes) {
+    model::load_points(s);
+    out.push_back(model::measure_keyframe_realism(s));
+  }
+  return out;
+}
+
+TEST(Realism, RunsOnTwoTinyDataroots) {
+  TinyRoot a(3, "a"), b(4, "b");
+  const auto sim = measure_root(a.path.string()), real = measure_root(b.path.string());
+  ASSERT_EQ(sim.size(), 3u);
+  ASSERT_EQ(real.size(), 3u);
+  const auto r = model::compare_realism(sim, real);
+  EXPECT_EQ(r.sim_keyframes, 3);
+  EXPECT_EQ(r.real_keyframes, 3);
+  EXPECT_GE(r.stats.size(), 10u);
+  EXPECT_EQ(r.rings.x.size(), size_t(model::kRealismRings));
+  EXPECT_EQ(r.height.x.size(), size_t(model::kRealismHeightBins));
+  for (const auto& k : sim) {
+    EXPECT_GT(k.points, 1000);
+    EXPECT_GT(k.ground_share, 0.2);
+    EXPECT_NEAR(k.ground_share + k.clutter_share + k.in_box_share, 1.0, 0.05);  // box points can sit on the ground
+  }
+  const std::string md = model::realism_markdown(r, "A", "B");
+  EXPECT_NE(md.find("| clutter_share |"), std::string::npos);
+  EXPECT_NE(md.find("| in_box_share |"), std::string::npos);
+  EXPECT_NE(md.find("Points per object against distance"), std::string::npos);
+}
+
+// The real nuScenes keyframe lives beside the repository, never in it; skip when absent.
+TEST(Realism, RealKeyframeNumbers) {
+  const std::filesystem::path root = std::filesystem::path(SL_SOURCE_DIR) / ".." / "shared" / "data" / "real" /
+                                     "nuscenes-scene-0061";
+  if (!std::filesystem::exists(root / "v1.0-mini")) GTEST_SKIP() << "no real keyframe at " << root;
+  const auto k = measure_root(root.string());
+  ASSERT_EQ(k.size(), 1u);
+  EXPECT_EQ(k[0].points, 34688);
+  for (double share : k[0].ring_share) EXPECT_NEAR(share, 1.0 / 32, 1e-9);  // 1084 returns on every ring
+  EXPECT_NEAR(k[0].clutter_share, 0.47, 0.01);
+  EXPECT_NEAR(k[0].in_box_share, 1009.0 / 34688, 1e-9);  // the sum of its boxes' num_lidar_pts
+}
+
+}  // namespace
