@@ -27,7 +27,7 @@ void draw_size(SimActor& a, SimRng& rng, const SizeDist& d) {
   a.h = rng.normal_clamped(d.h, d.sh, d.h_lo, d.h_hi);
 }
 
-SimPart part(double dx, double dy, double hl, double hw, double z0, double z1) { return {dx, dy, hl, hw, z0, z1}; }
+SimPart part(double dx, double dy, double hl, double hw, double z0, double z1) { return {dx, dy, hl, hw, z0, z1, 0.0f}; }
 
 }  // namespace
 
@@ -93,6 +93,7 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
     }
     for (int k = -1; k <= 1; k += 2)  // wing mirrors
       a.parts.push_back(part(0.12 * a.l, k * (0.5 * a.w - 0.05), 0.06, 0.05, zb + 0.05, zb + 0.2));
+    a.parts[1].porosity = static_cast<float>(rng.uniform(0.3, 0.6));  // the cabin is mostly glass
   } else if (kind == "truck") {
     draw_size(a, rng, {6.9, 1.5, 4.8, 10.5, 2.5, 0.2, 2.0, 2.95, 2.85, 0.45, 2.0, 3.9});
     a.category = "vehicle.truck";

@@ -111,7 +111,7 @@ SimFrame render_sim_frame(const SimWorld& w, int frame, uint64_t seed, const Lid
       SimSolid s;
       tf.point(u + p.dx * cy - p.dy * sy, v + p.dx * sy + p.dy * cy, s.cx, s.cy);
       s.yaw = g.yaw, s.hx = p.hl, s.hy = p.hw, s.z0 = g.z0 + p.z0, s.z1 = g.z0 + p.z1;
-      s.label = a.label, s.reflect = a.reflect, s.owner = owner;
+      s.label = a.label, s.reflect = a.reflect, s.owner = owner, s.porosity = p.porosity;
       solids.push_back(s);
     }
   }

@@ -29,6 +29,9 @@ constexpr double kGlassInterior = 0.3;
 // more at long range; the ground does not (it is seen at steep angles up close).
 constexpr float kDarkReflect = 12.0f;
 constexpr double kDarkDropout = 0.35;
+// Overall intensity scale, set so that the median intensity of simulated scans matches the
+// real keyframe's (12).
+constexpr double kIntensityGain = 0.88;
 
 // Azimuth interval of a shape seen from the sensor, and its nearest BEV distance.
 struct Span {
@@ -245,11 +248,11 @@ double fast_normal(SimRng& rng) {
 }
 
 // Intensity of a return: the surface's reflectance, half Lambertian in the incidence
-// angle, a mild fall-off with range and a log-normal gain (sigma 0.6: surface texture,
+// angle, a mild fall-off with range and a log-normal gain (sigma 0.75: surface texture,
 // dirt, wetness), which spreads each material as widely as on real nuScenes scans.
 double return_intensity(double reflect, double cos_inc, double range, double max_range, SimRng& rng) {
-  const double gain = std::exp(0.6 * fast_normal(rng));
-  const double v = reflect * (0.5 + 0.5 * cos_inc) * (1.0 - 0.25 * range / max_range) * gain;
+  const double gain = std::exp(0.75 * fast_normal(rng));
+  const double v = kIntensityGain * reflect * (0.5 + 0.5 * cos_inc) * (1.0 - 0.25 * range / max_range) * gain;
   return std::round(std::clamp(v, 0.0, 255.0));
 }
 
@@ -289,11 +292,13 @@ SimScan cast_lidar_scan(const LidarSpec& spec, const std::vector<SimSolid>& soli
   for (int b = 0; b < n_beam; ++b) ground_t[b] = se[b] < -1e-6 ? static_cast<float>(-spec.sensor_height / se[b]) : 1e30f;
 
   // A ray without a return, written as nuScenes writes it: just behind the sensor, on the
-  // line x = 0, z = 0.032 y, with a faint random intensity (as measured on real scans).
+  // line x = 0, z = 0.032 y, with the intensities measured on a real scan's placeholders
+  // (30 % exactly 3, 5 % exactly 1, the rest spread log-uniformly over 4-90).
   auto no_return = [&](int b) {
     if (!spec.no_return_points) return;
     const double y = -rng.uniform(0.065, 0.37);
-    const double inten = std::exp(rng.uniform(std::log(1.8), std::log(80.0)));
+    const double ui = rng.uniform();
+    const double inten = ui < 0.05 ? 1.0 : (ui < 0.35 ? 3.0 : std::exp(rng.uniform(std::log(4.0), std::log(90.0))));
     scan.points.push_back({0.0f, static_cast<float>(y), static_cast<float>(0.032 * y),
                            static_cast<float>(std::round(inten)), static_cast<float>(b)});
     scan.labels.push_back(0);
@@ -351,18 +356,22 @@ SimScan cast_lidar_scan(const LidarSpec& spec, const std::vector<SimSolid>& soli
         }
         best += 1.0 + 3.0 * u / kGlassInterior;
         reflect *= 0.6f;
+        if (best >= spec.max_range) {
+          no_return(b);
+          continue;
+        }
       }
       const double u_drop = rng.uniform();
       if (best < spec.min_range) {
         no_return(b);
         continue;
       }
-      // Dropout: random, at grazing incidence, on dark surfaces (more with range), on far
-      // ground, and on the ego's roof (dark paint seen edge-on).
+      // Dropout: random, at grazing incidence (the ground less: its rough surface scatters
+      // back), on dark objects (more with range) and on far ground.
       const double far = best / spec.max_range;
-      double p_drop = spec.dropout + std::max(0.0, 0.6 * (1.0 - hit_cos / 0.1));
+      double p_drop = spec.dropout + std::max(0.0, (ground_hit ? 0.2 : 0.6) * (1.0 - hit_cos / (ground_hit ? 0.04 : 0.1)));
       if (hit >= 0 && reflect < kDarkReflect) p_drop += kDarkDropout * (1.0 - reflect / kDarkReflect) * std::sqrt(far);
-      if (ground_hit) p_drop += 0.35 * far * far;
+      if (ground_hit) p_drop += 0.1 * far * far;
       if (u_drop < p_drop) {
         no_return(b);
         continue;

@@ -30,9 +30,9 @@ Density draw_density(SimRng& rng, bool quiet) {
 // One moving-lane vehicle kind; trailer combos come back as "truck+trailer".
 std::string draw_flow_kind(SimRng& rng, bool curb_lane) {
   const double p = rng.uniform();
-  if (p < 0.70) return "car";
-  if (p < 0.79) return "truck";
-  if (p < 0.84) return "bus";
+  if (p < 0.68) return "car";
+  if (p < 0.77) return "truck";
+  if (p < 0.82) return "bus";
   if (p < 0.88) return "truck+trailer";
   if (p < 0.94) return "motorcycle";
   if (p < 0.96) return "construction";
@@ -121,7 +121,7 @@ void build_parked_rows(SimWorld& w, SimRng& rng, int side, const SimSpan& span) 
     }
     const double p = rng.uniform();
     const std::string kind =
-        p < 0.80 ? "car" : (p < 0.89 ? "truck" : (p < 0.92 ? "trailer" : (p < 0.95 ? "bus" : "motorcycle")));
+        p < 0.78 ? "car" : (p < 0.87 ? "truck" : (p < 0.92 ? "trailer" : (p < 0.95 ? "bus" : "motorcycle")));
     SimActor a = make_sim_actor(kind, rng, false);
     const double dv = (kind == "motorcycle" ? 0.6 : 0.0) * side + rng.normal_clamped(0, 0.1, -0.25, 0.25);
     push_actor(w, a, u + a.l / 2, v + dv, yaw0 + rng.normal_clamped(0, 0.03, -0.08, 0.08), 0, 0,
@@ -205,8 +205,8 @@ void build_vehicles(SimWorld& w, SimRng& rng) {
       if (j == ego_lane) {  // same speed as the ego: a fixed headway ahead and behind
         const double speed = w.ego_speed;
         const Density d = draw_density(rng, w.quiet);
-        if (rng.chance(w.quiet ? 0.5 : 0.88)) {
-          const double lead = w.ego_u0 + kEgoFront + (w.quiet ? rng.uniform(20, 60) : rng.uniform(2, 34));
+        if (rng.chance(w.quiet ? 0.6 : 0.88)) {
+          const double lead = w.ego_u0 + kEgoFront + (w.quiet ? rng.uniform(4, 50) : rng.uniform(2, 34));
           const Density ahead{false, d.empty ? 30 : d.gap_lo, d.empty ? 90 : d.gap_hi};
           fill_lane(w, rng, v, +1, speed, lead, span.u_hi + 20, ahead, curb, true);
         }

@@ -35,7 +35,7 @@ void add_building(SimWorld& w, SimRng& rng, double u_mid, double width, double f
 // Buildings, yards with walls or fences, hedges, open lots and alleys behind the sidewalk.
 void build_frontage(SimWorld& w, SimRng& rng, int side, const SimSpan& span) {
   const SimRoad& r = w.road;
-  const double front = sim_walk_outer(r, side) + side * rng.uniform(0.0, 2.5);
+  const double front = sim_walk_outer(r, side) + side * (rng.chance(0.5) ? rng.uniform(0.0, 2.5) : rng.uniform(2.5, 8.0));
   double u = span.u_lo - 20;
   while (u < span.u_hi + 20) {
     double width = rng.uniform(8, 30);
@@ -58,7 +58,7 @@ void build_frontage(SimWorld& w, SimRng& rng, int side, const SimSpan& span) {
       u += rng.uniform(2, 8) - width;
       continue;
     }
-    if (kind < 0.24) {  // open lot: rough terrain, bushes and a few trees, often fenced
+    if (kind < 0.28) {  // open lot: rough terrain, bushes and a few trees, often fenced
       if (rng.chance(0.6)) add_fence(w, rng, lo + 0.3, hi - 0.3, front + side * 0.1);
       for (double t = lo + rng.uniform(1, 4); t < hi - 1; t += rng.uniform(2, 7)) {
         const double dv = rng.uniform(1.5, 14);
@@ -68,7 +68,7 @@ void build_frontage(SimWorld& w, SimRng& rng, int side, const SimSpan& span) {
       continue;
     }
     double setback = 0;
-    if (kind < 0.42) {  // yard: a wall or a fence on the frontage, trees or a hedge, house set back
+    if (kind < 0.45) {  // yard: a wall or a fence on the frontage, trees or a hedge, house set back
       setback = rng.uniform(4, 9);
       if (rng.chance(0.5)) {
         const double wall_h = rng.chance(0.5) ? rng.uniform(0.4, 0.9) : rng.uniform(0.9, 2.4);
@@ -85,7 +85,7 @@ void build_frontage(SimWorld& w, SimRng& rng, int side, const SimSpan& span) {
       } else {
         add_hedge(w, rng, lo + 0.5, hi - 0.5, front + side * 1.2, 0.5);
       }
-    } else if (kind < 0.55) {  // hedge or low wall in front of the building
+    } else if (kind < 0.57) {  // hedge or low wall in front of the building
       setback = rng.uniform(1.2, 2.5);
       if (rng.chance(0.7)) {
         add_hedge(w, rng, lo + 0.3, hi - 0.3, front + side * 0.45, 0.4);
@@ -215,8 +215,8 @@ SimWorld build_sim_world(uint64_t seed, int scene_index, int frames) {
   w.gy0 = rng.uniform(600, 1800);
 
   w.quiet = rng.chance(0.3);
-  r.crown = rng.uniform(0.0, 0.04);
-  r.sag = rng.chance(0.6) ? rng.uniform(-4e-4, 4e-4) : 0.0;
+  r.crown = rng.uniform(0.0, 0.05);
+  r.sag = rng.chance(0.7) ? rng.uniform(-6e-4, 6e-4) : 0.0;
   r.crown_ref = std::clamp(w.ego_v, r.v_right, r.v_left);
   r.verge_slope = rng.chance(0.4) ? rng.uniform(0.02, 0.15) : 0.0;
   r.roughness = rng.uniform(0.01, 0.08);

@@ -35,6 +35,7 @@ struct SimSolid {
 // One solid of an actor's body in the actor frame (x along its length, y left, z up).
 struct SimPart {
   double dx = 0, dy = 0, hl = 0, hw = 0, z0 = 0, z1 = 0;
+  float porosity = 0;  // share of rays that pass (a car's glass cabin)
 };
 
 // An annotated object. Road-frame pose at time t: (u0 + vu t, v0 + vv t), heading yaw.

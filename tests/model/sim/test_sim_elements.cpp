@@ -118,13 +118,16 @@ TEST(SimElements, RaisedSidewalkIsHitAtKerbHeight) {
   w.road.junction = false;
   model::build_walk_slabs(w, span);
   const auto sc = scan(to_sensor(w));
-  int walk = 0;
-  for (size_t i = 0; i < sc.points.size(); ++i)
-    if (sc.labels[i] == 26) {
-      ++walk;
-      EXPECT_NEAR(sc.points[i].z, model::kSimKerb - kH, 0.1);
-    }
+  int walk = 0, top = 0;
+  for (size_t i = 0; i < sc.points.size(); ++i) {
+    if (sc.labels[i] != 26) continue;
+    ++walk;
+    EXPECT_GE(sc.points[i].z, -kH - 0.08);  // the curb face
+    EXPECT_LE(sc.points[i].z, model::kSimKerb - kH + 0.08);
+    top += std::fabs(sc.points[i].z - (model::kSimKerb - kH)) < 0.07;
+  }
   EXPECT_GT(walk, 100);
+  EXPECT_GT(top, walk / 2);  // mostly the walking surface, 0.14 m above the road
 }
 
 TEST(SimElements, EgoRoofAndNoReturnPoints) {
@@ -157,8 +160,9 @@ TEST(SimElements, BarriersAndConesAreAnnotatedMovableObjects) {
     for (const auto& f : model::simulate_scene(9, s, 1))
       for (const auto& b : f.scene.boxes) {
         cats.insert(b.category);
-        if (b.category == "movable_object.barrier" || b.category == "movable_object.trafficcone")
+        if (b.category == "movable_object.barrier" || b.category == "movable_object.trafficcone") {
           EXPECT_EQ(b.cls, model::ObjectClass::none);  // the QA ignores them
+        }
       }
   EXPECT_TRUE(cats.count("movable_object.barrier"));
   EXPECT_TRUE(cats.count("movable_object.trafficcone"));

@@ -5,6 +5,7 @@
 #include <array>
 #include <cmath>
 
+#include "model/sim/sim_lidar.h"
 #include "model/sim/simulator.h"
 #include "sim_test_util.h"
 
@@ -120,10 +121,20 @@ TEST(SimStatistics, PerPointLabels) {
       }
     }
   }
-  for (int l : {2, 14, 16, 17, 18, 21, 22, 23, 24, 26, 28, 30}) EXPECT_GT(seen[l], 0) << names[l];
-  // Ground is most of a scan; noise is rare.
+  for (int l : {2, 9, 12, 13, 14, 16, 17, 18, 21, 22, 23, 24, 25, 26, 28, 30, 31}) EXPECT_GT(seen[l], 0) << names[l];
+  // Ground is most of a scan; spurious returns (noise that is no placeholder) are rare, and
+  // every no-return placeholder is labelled noise.
   EXPECT_GT(seen[24], seen[17]);
-  EXPECT_LT(seen[0] * 500, seen[24]);
+  int spurious = 0;
+  for (const auto& f : frames())
+    for (size_t i = 0; i < f.labels.size(); ++i) {
+      const bool placeholder = model::is_no_return_point(f.scene.points[i]);
+      if (placeholder) {
+        ASSERT_EQ(f.labels[i], 0);
+      }
+      spurious += f.labels[i] == 0 && !placeholder;
+    }
+  EXPECT_LT(spurious * 500, seen[24]);
 }
 
 TEST(SimStatistics, CrowdsAndNearEqualDistances) {
