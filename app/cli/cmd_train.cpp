@@ -26,6 +26,7 @@ int cmd_train(int argc, char** argv) {
          "         [--encoder encoder.ckpt] [--resume ckpt] [--split train|all] [--epochs N] [--max-steps N]\n"
          "         [--time-budget SECONDS] [--threads 2] [--save-every 100] [--log train.log] [--seed S]\n"
          "         [--export weights.ckpt] [--version V] [--format nuscenes|kitti] [--allow-other-build]\n"
+         "         [--augment on|dropout=0.08,jitter=0.02,scale=0.8:1.25,offset=3,thin=0.25:8]\n"
          "Questions are grouped by scan so the point-token prefix is computed once per scan; with the\n"
          "default config the encoder is frozen (pretrain it first with `spatiallidar pretrain-encoder`)\n"
          "and its point tokens are cached. Progress (loss, rate, ETA) goes to stdout and the log file\n"
@@ -38,7 +39,7 @@ int cmd_train(int argc, char** argv) {
   if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
   a.reject_unknown({"dataroot", "qa", "out", "variant", "config", "tiny", "encoder", "resume", "split", "epochs",
                     "max-steps", "time-budget", "threads", "save-every", "log", "seed", "version", "format", "quiet",
-                    "log-every", "export", "allow-other-build"});
+                    "log-every", "export", "allow-other-build", "augment"});
   model::NetConfig cfg = model::load_config(a.has("tiny") ? "tiny" : a.get("config", "default"));
   if (auto v = a.maybe("variant")) {
     auto var = model::variant_from_name(*v);
@@ -64,6 +65,13 @@ int cmd_train(int argc, char** argv) {
   opt.stop_requested = [] { return g_stop_signal != 0; };
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
+  if (a.has("augment")) {  // points only; the questions stay those of the original scan
+    try {
+      opt.augment = model::parse_point_augment(a.required("augment"));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--augment: ") + e.what());
+    }
+  }
 
   const model::LoadOptions lo = dataset_options(a);
   model::TrainData data;

@@ -43,4 +43,7 @@ SL_UNAVAILABLE_CMD(cmd_serve, "serve")
 #ifdef SL_MISSING_ask
 SL_UNAVAILABLE_CMD(cmd_ask, "ask")
 #endif
+#ifdef SL_MISSING_realism
+SL_UNAVAILABLE_CMD(cmd_realism, "realism")
+#endif
 }  // namespace app

@@ -28,6 +28,7 @@ const Command kCommands[] = {
     {"check-traces", app::cmd_check_traces, "check a traces file: every problem as file:line: field"},
     {"score", app::cmd_score, "the eval tables for any model's traces file"},
     {"serve", app::cmd_serve, "the model behind the backend protocol (JSON lines on stdin/stdout)"},
+    {"realism", app::cmd_realism, "compare a simulated world with a real one (statistics + figure)"},
 };
 
 void print_help() {

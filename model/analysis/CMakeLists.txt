@@ -9,4 +9,7 @@ target_sources(sl_model PRIVATE
   triage_table.cpp
   triage_summary.cpp
   eval_report.cpp
-  trace_checks.cpp)
+  trace_checks.cpp
+
+  realism.cpp
+  object_shares.cpp)

@@ -67,6 +67,13 @@ void add_query(EvalReport& rep, const QaRecord& record, const Trace& trace, cons
   classify(record, trace, q, target_box, trace.prl ? trace.prl->r_agg : kPaperRAgg, m);
 }
 
+void add_object_shares(EvalReport& rep, const Scene& scene, const QaRecord& record, const Trace& trace,
+                       bool first_of_scan) {
+  if (trace.proposals.empty()) return;
+  if (first_of_scan) add_scan_proposals(scene, trace, rep.object_shares);
+  if (is_coordinate_task(record.task)) add_question_argmax(scene, trace, rep.object_shares);
+}
+
 EvalReport score_traces(const std::vector<Trace>& traces, const std::vector<QaRecord>& records,
                         const std::vector<Scene>& scenes, const ScoreOptions& opt, const std::string& traces_path) {
   std::map<std::string, const QaRecord*> by_id;
@@ -76,7 +83,7 @@ EvalReport score_traces(const std::vector<Trace>& traces, const std::vector<QaRe
   EvalReport rep;
   rep.split = opt.split;
   rep.timing_from_traces = true;
-  std::set<std::string> models, variants, scans, seen;
+  std::set<std::string> models, variants, scans, seen, shares_scans;
   double sum_q = 0, sum_e = 0;
   for (const Trace& t : traces) {
     auto it = by_id.find(t.qa_id);
@@ -87,9 +94,11 @@ EvalReport score_traces(const std::vector<Trace>& traces, const std::vector<QaRe
       throw std::runtime_error(traces_path + ": qa_id '" + t.qa_id + "' has two traces (check-traces lists them)");
     if (opt.split != "all" && r.split != opt.split) continue;
     const Box* box = nullptr;
-    if (auto s = by_token.find(r.sample_token); s != by_token.end() && r.target)
-      box = find_box(*s->second, r.target->annotation_token);
+    const auto s = by_token.find(r.sample_token);
+    if (s != by_token.end() && r.target) box = find_box(*s->second, r.target->annotation_token);
     add_query(rep, r, t, box);
+    if (s != by_token.end()) add_object_shares(rep, *s->second, r, t, !shares_scans.count(r.sample_token));
+    if (s != by_token.end() && !t.proposals.empty()) shares_scans.insert(r.sample_token);
     ++rep.queries;
     models.insert(t.model);
     variants.insert(t.variant);
@@ -152,6 +161,13 @@ std::string report_to_json(const EvalReport& r) {
   j["mean_encode_ms"] = r.mean_encode_ms;
   if (r.timing_from_traces) j["timing_from"] = "traces";  // timing_ms as the model wrote it
   else j["peak_rss_mb"] = r.peak_rss_mb;
+  if (r.object_shares.proposals > 0) {
+    auto& z = j["object_shares"];
+    z["proposals"] = r.object_shares.proposals;
+    z["proposal_share"] = r.object_shares.proposal_share();
+    z["coordinate_questions"] = r.object_shares.questions;
+    z["argmax_alpha_share"] = r.object_shares.argmax_share();
+  }
   return j.dump(2);
 }
 
@@ -160,6 +176,7 @@ std::string report_tables(const EvalReport& r) {
   char b[256];
   os << "checkpoint " << r.checkpoint << " (" << r.variant << "), split " << r.split << ": " << r.queries
      << " queries on " << r.scans << " scans\n\n";
+  if (r.object_shares.proposals > 0) os << "zero-shot readout: " << object_shares_line(r.object_shares) << "\n\n";
   os << "| task | n | acc@0.5 m | acc@1 m | acc@2 m | mean error (m) |\n|---|---|---|---|---|---|\n";
   for (Task t : {Task::localization, Task::single_step, Task::multi_step}) {
     const auto& m = r.tasks[static_cast<int>(t)];

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "model/analysis/failure_taxonomy.h"
+#include "model/analysis/object_shares.h"
 #include "model/analysis/prl_ceiling.h"
 #include "model/qa_record.h"
 #include "model/scene.h"
@@ -47,12 +48,19 @@ struct EvalReport {
   double peak_rss_mb = 0;       // VmHWM of this process
   // score: latency is the traces' own timing_ms (lm + prl, and encoder per scan), memory unknown.
   bool timing_from_traces = false;
+  ObjectShares object_shares;   // zero-shot readout: proposals (and argmax-alpha) on annotated objects
 };
 
 // Adds one answered query to rep.tasks (not to rep.queries or the timings). `target_box` is the
 // scene box of record.target (null where unknown: the failure taxonomy then takes the 2 m rule).
 // The ceiling uses the trace's prl.r_agg, else kPaperRAgg.
 void add_query(EvalReport& rep, const QaRecord& record, const Trace& trace, const Box* target_box);
+
+// Adds one answered query to the zero-shot readout (model/analysis/object_shares.h): the scan's
+// proposals when `first_of_scan` (their centres do not depend on the question), and the
+// argmax-alpha proposal of a coordinate question.
+void add_object_shares(EvalReport& rep, const Scene& scene, const QaRecord& record, const Trace& trace,
+                       bool first_of_scan);
 
 struct ScoreOptions {
   std::string split = "all";  // "val" | "train" | "all": which records of the QA file count

@@ -53,6 +53,7 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
     sum_e += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - te).count();
     ++rep.scans;
     if (!had) { sc.points.clear(); sc.points.shrink_to_fit(); }
+    bool scan_proposals_counted = false;
     for (const QaRecord* r : recs) {
       Trace tr;
       const auto tq = std::chrono::steady_clock::now();
@@ -66,6 +67,8 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
       ++rep.queries;
       add_query(rep, *r, tr, r->target ? find_box(sc, r->target->annotation_token) : nullptr);
       if (!opt.traces_path.empty()) traces.add(tr);
+      add_object_shares(rep, sc, *r, tr, !scan_proposals_counted);
+      scan_proposals_counted |= !tr.proposals.empty();
       ++done;
     }
     if (!opt.quiet && (rep.scans % 50 == 0)) {

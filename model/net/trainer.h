@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "model/net/augment.h"
 #include "model/net/config.h"
 #include "model/qa_record.h"
 #include "model/scene.h"
@@ -31,6 +32,7 @@ struct TrainOptions {
   bool allow_other_build = false;
   // Asked after every optimiser step; true saves the checkpoint and returns (SIGINT, tests).
   std::function<bool()> stop_requested;
+  PointAugment augment;             // points only, per step (model/net/augment.h); off by default
 };
 
 struct TrainData {
