@@ -47,6 +47,9 @@ add_library(sl_viz STATIC
   figure_builders.cpp
   figure_builders_trace.cpp
   builder_parts.cpp
+  bev_layers.cpp
+  bev_layers_trace.cpp
+  bev_canvas.cpp
   recipe.cpp
   gl_renderer.cpp
   draw_list.cpp)

@@ -25,6 +25,22 @@ const char* figure_kind_name(FigureKind k) {
   return "scene";
 }
 
+const char* point_coloring_name(PointColoring c) {
+  switch (c) {
+    case PointColoring::height: return "height";
+    case PointColoring::intensity: return "intensity";
+    case PointColoring::a_i: return "a_i";
+    case PointColoring::beta: return "beta";
+  }
+  return "height";
+}
+
+std::optional<PointColoring> point_coloring_from_name(const std::string& name) {
+  for (int c = 0; c < kNumPointColorings; ++c)
+    if (name == point_coloring_name(PointColoring(c))) return PointColoring(c);
+  return std::nullopt;
+}
+
 std::optional<FigureKind> figure_kind_from_name(const std::string& name) {
   for (FigureKind k : {FigureKind::scene, FigureKind::qa, FigureKind::scores, FigureKind::alpha, FigureKind::beta,
                        FigureKind::composite})
@@ -86,20 +102,24 @@ Figure build_scene_figure(const model::Scene& scene, const model::QaRecord* qa, 
   (void)qa;
   (void)trace;
   Panel p;
-  const float half = opt.extent_m > 0 ? opt.extent_m : 54.0f;
+  const float half = opt.extent_m > 0 ? opt.extent_m : kScanHalfExtent;
   p.view = square_view({0, 0}, half, opt);
   p.title = "Scan " + scene.sample_token;
   std::string sub = scene.scene_name.empty() ? std::string() : scene.scene_name;
   if (!scene.split.empty()) sub += (sub.empty() ? "" : ", ") + scene.split + " split";
+  const PointColoring c = opt.coloring == PointColoring::intensity ? PointColoring::intensity : PointColoring::height;
   char buf[128];
   std::snprintf(buf, sizeof buf, "%s%zu points, %zu boxes; points coloured by %s", sub.empty() ? "" : " - ",
-                scene.points.size(), scene.boxes.size(),
-                opt.coloring == PointColoring::height ? "height" : "intensity");
+                scene.points.size(), scene.boxes.size(), point_coloring_name(c));
   p.subtitle = sub + buf;
-  add_range_rings(p, opt, half * 1.42f);
-  add_scan_points(p, scene, opt, false);
-  add_class_boxes(p, scene, opt, 255, true);
-  add_ego(p, opt);
+  const LayerStyle st = layer_style(opt);
+  if (opt.layers.range_rings) add_range_rings(p, range_ring_reach(half));
+  if (opt.layers.points) {
+    const ScalarRange r = opt.point_range ? *opt.point_range : scan_range(scene.points, c);
+    add_scan_points(p, scene, c, {opt.point_cmap, r.lo, r.hi}, opt.point_size_px, st);
+  }
+  if (opt.layers.boxes) add_class_boxes(p, scene, 255, opt.layers.box_labels, true, st);
+  if (opt.layers.ego) add_ego(p, st);
   return single(std::move(p), opt);
 }
 
@@ -117,12 +137,19 @@ Figure build_qa_figure(const model::Scene& scene, const model::QaRecord* qa, con
   p.view = fit_view(focus, 6.0f, 10.0f, opt);
   p.title = question_title(*qa);
   p.subtitle = answer_line(*qa, trace);
-  add_scan_points(p, scene, opt, true);
-  add_class_boxes(p, scene, opt, 110, false);
-  if (opt.layers.legend) p.legend.push_back({"other boxes (class colour)", {120, 120, 120, 255}, LegendSwatch::box});
-  add_qa_objects(p, scene, *qa, opt);
-  add_prediction(p, *qa, trace, opt);
-  add_ego(p, opt);
+  const LayerStyle st = layer_style(opt);
+  const FigureLayers& L = opt.layers;
+  if (L.points) add_context_points(p, scene, opt.point_size_px * 0.8f, st);
+  if (L.boxes) {
+    add_class_boxes(p, scene, 110, L.box_labels, false, st);
+    if (st.legend) p.legend.push_back({"other boxes (class colour)", {120, 120, 120, 255}, LegendSwatch::box});
+    add_role_boxes(p, scene, *qa, st);
+  }
+  if (L.relations) add_relations(p, *qa, st);
+  if (L.prediction) add_truth(p, *qa, st);
+  if (L.hit_rings) add_hit_rings(p, *qa, st);
+  if (L.prediction && trace) add_prediction(p, qa, *trace, st);
+  if (L.ego) add_ego(p, st);
   return single(std::move(p), opt);
 }
 
@@ -137,12 +164,8 @@ Figure build_composite(const model::Scene& scene, const model::QaRecord* qa, con
   sub.height = opt.height / 2;
   sub.title.clear();
   // One colour scale per quantity, shared by every panel that shows it.
-  if (!sub.score_range && !trace->token_a.empty()) sub.score_range = percentile_range(trace->token_a, 0.0f, 1.0f);
-  if (!sub.point_range && !scene.points.empty()) {
-    std::vector<float> z;
-    for (const auto& q : scene.points) z.push_back(sub.coloring == PointColoring::height ? q.z : q.intensity);
-    sub.point_range = percentile_range(z, 0.01f, 0.99f);
-  }
+  if (!sub.score_range && !trace->token_a.empty()) sub.score_range = token_score_range(*trace);
+  if (!sub.point_range && !scene.points.empty()) sub.point_range = scan_range(scene.points, sub.coloring);
   Figure f;
   f.width = opt.width;
   f.height = opt.height;

@@ -17,22 +17,33 @@ enum class FigureKind { scene, qa, scores, alpha, beta, composite };
 const char* figure_kind_name(FigureKind k);
 std::optional<FigureKind> figure_kind_from_name(const std::string& name);
 
-enum class PointColoring { height, intensity };
+// What colours the scan: its height or intensity, or (drawn on the point tokens over a grey
+// scan) the proposal score a_i or the point attention beta_i. Figures colour their scan by
+// height or intensity; the token colourings belong to the scores and beta kinds.
+enum class PointColoring { height, intensity, a_i, beta };
+constexpr int kNumPointColorings = 4;
+const char* point_coloring_name(PointColoring c);  // "height", "intensity", "a_i", "beta"
+std::optional<PointColoring> point_coloring_from_name(const std::string& name);
 
-// Which layers a figure shows (a recipe can switch each off).
+// Which layers a figure (or the studio canvas) shows; a recipe can switch each off.
 struct FigureLayers {
   bool points = true;
-  bool boxes = true;
+  bool boxes = true;         // class boxes, the QA objects' role boxes, the target box
   bool box_labels = false;   // class name beside every box (scene); highlighted boxes are always labelled
   bool range_rings = true;
   bool ego = true;
+  bool relations = true;     // relation arrows reference -> (intermediate ->) target, the query point
+  bool prediction = true;    // the true centre and the prediction p^
+  bool hit_rings = true;     // the hit radii around the true centre
+  bool proposals = true;     // seeds o_j, centres p_j by alpha_j, j*, r_NMS, p~
+  bool n_ref = true;         // the r_agg circle around p_j* that holds N_ref
   bool legend = true;
   bool colorbar = true;
   bool scale_bar = true;
   bool axes = true;
 };
 
-// A fixed scalar range (shared normalisation across samples); unset = per sample.
+// A scalar colour range (lo maps to the start of the colour map, hi to its end).
 struct ScalarRange {
   float lo = 0, hi = 1;
 };
@@ -45,7 +56,7 @@ struct FigureOptions {
   Colormap point_cmap = Colormap::viridis;   // height / intensity
   Colormap score_cmap = Colormap::turbo;     // a_i, alpha_j, beta_i
   PointColoring coloring = PointColoring::height;
-  std::optional<ScalarRange> point_range;    // height or intensity
+  std::optional<ScalarRange> point_range;    // height or intensity; unset = per sample
   std::optional<ScalarRange> score_range;    // a_i
   std::optional<ScalarRange> alpha_range;    // alpha_j
   std::optional<ScalarRange> beta_range;     // beta_i

@@ -129,7 +129,8 @@ Recipe parse_recipe(const std::string& text, const std::string& where) {
   if (j.contains("layers")) {
     const json& l = j["layers"];
     if (!l.is_object()) bad(where, "layers", "expected an object of true/false");
-    known_keys(l, {"points", "boxes", "box_labels", "range_rings", "ego", "legend", "colorbar", "scale_bar", "axes"},
+    known_keys(l, {"points", "boxes", "box_labels", "range_rings", "ego", "relations", "prediction", "hit_rings",
+                   "proposals", "n_ref", "legend", "colorbar", "scale_bar", "axes"},
                where, "layers.");
     FigureLayers& L = o.layers;
     auto set = [&](const char* k, bool& v) {
@@ -140,6 +141,11 @@ Recipe parse_recipe(const std::string& text, const std::string& where) {
     set("box_labels", L.box_labels);
     set("range_rings", L.range_rings);
     set("ego", L.ego);
+    set("relations", L.relations);
+    set("prediction", L.prediction);
+    set("hit_rings", L.hit_rings);
+    set("proposals", L.proposals);
+    set("n_ref", L.n_ref);
     set("legend", L.legend);
     set("colorbar", L.colorbar);
     set("scale_bar", L.scale_bar);

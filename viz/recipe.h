@@ -14,7 +14,9 @@
 //   "top_k": {"mask": 0, "label": 5},
 //   "point_size_px": 0,
 //   "layers": {"points": true, "boxes": true, "box_labels": false, "range_rings": true,
-//              "ego": true, "legend": true, "colorbar": true, "scale_bar": true, "axes": true},
+//              "ego": true, "relations": true, "prediction": true, "hit_rings": true,
+//              "proposals": true, "n_ref": true,
+//              "legend": true, "colorbar": true, "scale_bar": true, "axes": true},
 //   "title": "{question}",            // {id} {sample} {question} {figure} are replaced
 //   "out": "{id}_{figure}.png"        // batch file name inside --out DIR ('/' -> '_')
 // }

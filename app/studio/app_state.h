@@ -39,8 +39,9 @@ struct Layers {
   bool n_ref = true;      // N_ref coloured by beta_i, p~
   bool arrows = true;     // relation steps reference -> intermediate -> target
   bool pred_truth = true; // p^ vs the true centre, predicted vs true class
-  bool error_rings = true;// 0.5 / 1 / 2 m around the true centre
-  PointColour colour = PointColour::height;
+  bool error_rings = true;// the hit radii around the true centre
+  bool range_rings = true;// every 20 m around the ego (no key)
+  viz::PointColoring colour = viz::PointColoring::height;
   bool shared_scale = false;  // one colour range for every sample (else per sample)
 };
 constexpr int kNumLayerToggles = 7;

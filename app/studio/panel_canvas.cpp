@@ -13,6 +13,7 @@
 #include "app/studio/panels.h"
 #include "app/studio/studio_actions.h"
 #include "model/qa/geometry.h"
+#include "viz/bev_layers.h"
 #include "viz/colormap.h"
 #include "viz/gl_renderer.h"
 
@@ -27,35 +28,38 @@ void render_callback(const ImDrawList*, const ImDrawCmd* cmd) {
   if (c->renderer) c->renderer->draw_panel(c->panel, c->rect, c->fb_w, c->fb_h);
 }
 
-ScaleRange point_range_for(const AppState& s) {
+viz::ScalarRange point_range_for(const AppState& s) {
   if (s.layers.shared_scale) return shared_range(s.layers.colour);
-  return s.layers.colour == PointColour::intensity ? s.data.intensity_range : s.data.height_range;
+  return s.layers.colour == viz::PointColoring::intensity ? s.data.intensity_range : s.data.height_range;
 }
 
-ScaleRange score_range_for(const AppState& s, const model::Trace* t) {
+viz::ScalarRange score_range_for(const AppState& s, const model::Trace* t) {
   if (s.layers.shared_scale) {
     // Shared: one range over every trace of the open files (and the live answer).
-    ScaleRange r = s.data.traces_a.a_range;
+    viz::ScalarRange r = s.data.traces_a.a_range;
     if (!s.data.traces_b.traces.empty()) {
       r.lo = std::min(r.lo, s.data.traces_b.a_range.lo);
       r.hi = std::max(r.hi, s.data.traces_b.a_range.hi);
     }
     if (t && !t->token_a.empty()) {
-      const ScaleRange own = trace_score_range(*t);
+      const viz::ScalarRange own = viz::token_score_range(*t);
       r.lo = std::min(r.lo, own.lo);
       r.hi = std::max(r.hi, own.hi);
     }
     return r;
   }
-  return t ? trace_score_range(*t) : ScaleRange{0, 1};
+  return t ? viz::token_score_range(*t) : viz::ScalarRange{0, 1};
 }
 
-void draw_colorbar(ImDrawList* dl, const ScreenRect& r, viz::Colormap cmap, ScaleRange range, const char* label) {
-  const float w = 160, h = 10, x0 = r.x + r.w - w - 12, y0 = r.y + r.h - 34;
+void draw_colorbar(ImDrawList* dl, const ScreenRect& r, const viz::Colorbar& bar, const std::string& label_text) {
+  const char* label = label_text.c_str();
+  const viz::ScalarRange range{bar.scale.lo, bar.scale.hi};
+  // As wide as the label needs, so it is never cut.
+  const float w = std::max(160.0f, ImGui::CalcTextSize(label).x), h = 10, x0 = r.x + r.w - w - 12, y0 = r.y + r.h - 34;
   dl->AddRectFilled({x0 - 6, y0 - 20}, {x0 + w + 6, y0 + h + 16}, IM_COL32(255, 255, 255, 225), 4.0f);
   const int steps = 32;
   for (int i = 0; i < steps; ++i) {
-    const viz::Rgba c = viz::colormap_color(cmap, (i + 0.5f) / steps);
+    const viz::Rgba c = viz::colormap_color(bar.scale.cmap, (i + 0.5f) / steps);
     dl->AddRectFilled({x0 + w * i / steps, y0}, {x0 + w * (i + 1) / steps + 0.5f, y0 + h}, col(c));
   }
   char buf[64];
@@ -229,18 +233,9 @@ void draw_one_canvas(AppState& s, int side, const ScreenRect& full) {
     lines.push_back(s.tool == Tool::measure ? "measure: click two points (M to leave)"
                                             : "pick target: click a box (Esc to cancel)");
   draw_readout(dl, r, lines);
-  if (s.layers.points) {
-    const bool scalar = s.layers.colour == PointColour::height || s.layers.colour == PointColour::intensity;
-    const ScaleRange range = scalar ? in.point_range : in.score_range;
-    const std::string label = std::string(s.layers.colour == PointColour::height      ? "height z (m)"
-                                          : s.layers.colour == PointColour::intensity ? "intensity"
-                                          : s.layers.colour == PointColour::a_i       ? "a_i (proposal score)"
-                                                                                      : "beta_i (0 .. max)") +
-                              (s.layers.shared_scale ? "  [shared]" : "  [per sample]");
-    if (s.layers.colour != PointColour::beta)
-      draw_colorbar(dl, r, scalar ? viz::Colormap::viridis : viz::Colormap::turbo, range, label.c_str());
-    else
-      draw_colorbar(dl, r, viz::Colormap::turbo, {0, 1}, label.c_str());
+  if (const auto bar = bev_panel_colorbar(in, s.layers)) {
+    const bool fixed = s.layers.shared_scale && s.layers.colour != viz::PointColoring::beta;
+    draw_colorbar(dl, r, *bar, bar->label + (fixed ? "  [shared]" : "  [per sample]"));
   }
   dl->PopClipRect();
 }

@@ -77,8 +77,10 @@ void draw_toolbar(AppState& s, const ScreenRect& r) {
   ImGui::SameLine();
   ImGui::PushItemWidth(90);
   int colour = static_cast<int>(s.layers.colour);
-  const char* colours[] = {"height", "intensity", "a_i", "beta"};
-  if (ImGui::Combo("##colour", &colour, colours, 4)) s.layers.colour = static_cast<PointColour>(colour);
+  const char* colours[viz::kNumPointColorings];
+  for (int c = 0; c < viz::kNumPointColorings; ++c) colours[c] = viz::point_coloring_name(static_cast<viz::PointColoring>(c));
+  if (ImGui::Combo("##colour", &colour, colours, viz::kNumPointColorings))
+    s.layers.colour = static_cast<viz::PointColoring>(colour);
   ImGui::PopItemWidth();
   ImGui::SameLine();
   ImGui::Checkbox("shared colour scale", &s.layers.shared_scale);

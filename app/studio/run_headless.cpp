@@ -21,7 +21,7 @@ namespace app {
 
 void prepare_bench(AppState& s) {
   s.layers = Layers{};
-  s.layers.colour = PointColour::height;
+  s.layers.colour = viz::PointColoring::height;
   s.live.compare = false;
 }
 

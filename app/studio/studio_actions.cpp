@@ -7,6 +7,7 @@
 
 #include "app/studio/annotation_bridge.h"
 #include "model/analysis/failure_taxonomy.h"
+#include "viz/bev_layers.h"
 
 namespace app {
 
@@ -31,8 +32,7 @@ AppState::~AppState() = default;
 void init_state(AppState& s, const StudioArgs& args) {
   s.args = args;
   s.layout = args.layout;
-  for (int c = 0; c < kNumPointColours; ++c)
-    if (args.colour == point_colour_name(static_cast<PointColour>(c))) s.layers.colour = static_cast<PointColour>(c);
+  if (const auto c = viz::point_coloring_from_name(args.colour)) s.layers.colour = *c;
   s.data.aggregated_sweeps = std::max(1, args.bench_sweeps);
   if (!args.layers.empty())
     for (int i = 0; i < kNumLayerToggles; ++i)

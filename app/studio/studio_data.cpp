@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "viz/bev_layers.h"
+
 namespace app {
 
 void open_dataroot(StudioData& d, const std::string& dataroot, const std::string& version) {
@@ -74,8 +76,8 @@ void ensure_scene(StudioData& d, const std::string& sample_token) {
   try {
     model::load_points(d.scene);
     if (d.aggregated_sweeps > 1) aggregate_sweeps(d.scene, d.aggregated_sweeps);
-    d.height_range = sample_range(d.scene.points, PointColour::height);
-    d.intensity_range = sample_range(d.scene.points, PointColour::intensity);
+    d.height_range = viz::scan_range(d.scene.points, viz::PointColoring::height);
+    d.intensity_range = viz::scan_range(d.scene.points, viz::PointColoring::intensity);
   } catch (const std::exception& e) {
     d.scene.points.clear();
     d.scene_error = e.what();

@@ -19,7 +19,7 @@ struct TraceSet {
   std::string path;  // "" when none is open
   std::vector<model::Trace> traces;
   std::unordered_map<std::string, size_t> by_qa_id;
-  ScaleRange a_range{0, 1};  // a_i over every trace of the file (the shared colour scale)
+  viz::ScalarRange a_range{0, 1};  // a_i over every trace of the file (the shared colour scale)
   const model::Trace* find(const std::string& qa_id) const {
     auto it = by_qa_id.find(qa_id);
     return it == by_qa_id.end() ? nullptr : &traces[it->second];
@@ -41,7 +41,7 @@ struct StudioData {
   model::Scene scene;
   std::string scene_token;   // sample token whose points `scene` holds; "" = none
   std::string scene_error;   // why the scan could not be loaded, shown in the UI
-  ScaleRange height_range, intensity_range;  // per-sample colour ranges of `scene`
+  viz::ScalarRange height_range, intensity_range;  // per-sample colour ranges of `scene`
   int aggregated_sweeps = 1; // > 1: the benchmark's aggregated copies of the scan
 };
 

@@ -69,7 +69,7 @@ void handle_keys(AppState& s) {
       flag = !flag;
     }
     if (k.key == '8')
-      s.layers.colour = static_cast<PointColour>((static_cast<int>(s.layers.colour) + 1) % kNumPointColours);
+      s.layers.colour = static_cast<viz::PointColoring>((static_cast<int>(s.layers.colour) + 1) % viz::kNumPointColorings);
   }
 }
 

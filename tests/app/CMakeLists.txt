@@ -9,6 +9,10 @@ endif()
 
 sl_add_test(NAME test_studio_logic SOURCES test_studio_logic.cpp LIBS sl_studio_core LABELS app)
 sl_add_test(NAME test_studio_canvas SOURCES test_studio_canvas.cpp LIBS sl_studio_core LABELS app)
+# The canvas against the figures, rendered headless from the viz fixture.
+sl_add_test(NAME test_canvas_figure SOURCES test_canvas_figure.cpp
+            LIBS sl_studio_core sl_viz_headless sl_viz_test_fixture LABELS app)
+target_include_directories(test_canvas_figure PRIVATE ${PROJECT_SOURCE_DIR}/tests/viz)
 
 # The tests' data: a simulated dataroot, its QA file and synthetic traces (see the source).
 add_executable(studio_fixture studio_fixture.cpp)

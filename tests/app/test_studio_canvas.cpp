@@ -83,7 +83,9 @@ TEST(BevPanel, EachLayerAddsItsGlyphs) {
   const viz::Panel p = build_bev_panel(in, all);
   ASSERT_FALSE(p.points.empty());
   EXPECT_EQ(p.points[0].xy.size(), sc.points.size());
-  EXPECT_EQ(p.boxes.size(), 2u);
+  ASSERT_EQ(p.boxes.size(), 4u);  // two class boxes, then the reference and the target by role
+  EXPECT_EQ(p.boxes[2].label, "reference: car");
+  EXPECT_EQ(p.boxes[3].label, "target: pedestrian");
   EXPECT_EQ(p.arrows.size(), 1u);  // reference -> target
   EXPECT_EQ(p.arrows[0].label, "right");
   Layers none;
@@ -96,12 +98,27 @@ TEST(BevPanel, EachLayerAddsItsGlyphs) {
   EXPECT_LT(q.circles.size(), p.circles.size());  // error rings and N_ref gone
   // a_i colouring adds the point tokens as their own layer.
   Layers ai;
-  ai.colour = PointColour::a_i;
+  ai.colour = viz::PointColoring::a_i;
   const viz::Panel a = build_bev_panel(in, ai);
   ASSERT_EQ(a.points.size(), 2u);
   EXPECT_EQ(a.points[1].name, "a_i");
   EXPECT_EQ(a.points[1].xy.size(), t.token_c.size());
   EXPECT_NE(bev_panel_key(in, all), bev_panel_key(in, ai));
+}
+
+TEST(BevPanel, RoleBoxesFallBackToTheBoxAtTheObjectsCentre) {
+  // KITTI ids and hand-built records carry no annotation token: the box at the centre is used.
+  const model::Scene sc = scene_with_boxes();
+  model::QaRecord r = record();
+  r.target->annotation_token.clear();
+  r.reference->annotation_token = "not-a-box-token";
+  BevInputs in;
+  in.scene = &sc;
+  in.record = &r;
+  const viz::Panel p = build_bev_panel(in, Layers{});
+  int roles = 0;
+  for (const auto& b : p.boxes) roles += b.label == "target: pedestrian" || b.label == "reference: car";
+  EXPECT_EQ(roles, 2);
 }
 
 TEST(CanvasTools, BoxUnderThePointHonoursYawAndPrefersTheSmallest) {

@@ -9,6 +9,7 @@
 
 #include "app/cli/args.h"
 #include "app/studio/bev_view.h"
+#include "viz/bev_layers.h"
 #include "app/studio/frame_timer.h"
 #include "app/studio/point_colouring.h"
 #include "app/studio/recent_files.h"
@@ -187,10 +188,10 @@ TEST(PointColouring, PerSampleRangeIgnoresOutliers) {
   std::vector<model::LidarPoint> pts;
   for (int i = 0; i < 1000; ++i) pts.push_back({0, 0, static_cast<float>(i % 100) * 0.01f, 10.f, 0});
   pts[0].z = 500;  // one wild return
-  const ScaleRange r = sample_range(pts, PointColour::height);
+  const viz::ScalarRange r = viz::scan_range(pts, viz::PointColoring::height);
   EXPECT_LT(r.hi, 1.01f);
   EXPECT_GE(r.lo, 0.0f);
-  const ScaleRange shared = shared_range(PointColour::height);
+  const viz::ScalarRange shared = shared_range(viz::PointColoring::height);
   EXPECT_LT(shared.lo, shared.hi);
 }
 
