@@ -12,6 +12,7 @@ PACKAGES=(
   libtorch-dev libopenblas0-pthread          # the network; OpenBLAS or libtorch runs ~10x slower
   libpcl-dev libvtk9-dev                       # PCD I/O + kd-trees, .vtp export
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev libspng-dev fonts-dejavu-core
+  libcairo2-dev poppler-utils                  # SVG / PDF figures; pdftoppm for their golden test
   xvfb xdotool imagemagick x11-utils           # GUI tests: a real window, real input, a screenshot
   python3-matplotlib                           # the figure benchmark's peer
   clang libclang-rt-14-dev                     # libFuzzer + sanitizers

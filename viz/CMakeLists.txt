@@ -4,10 +4,11 @@
 #                    GL through gl3w + libGL and fails under OSMesa: NOTES-DEPS fact 1)
 #   sl_imgui_gl      Debian's imgui_impl_opengl3.cpp compiled against viz/gl_api.h
 #   sl_viz           builders, layout, fonts, renderer (needs a current context; creates none)
-#   sl_viz_headless  OSMesa context + PNG (libspng)
+#   sl_viz_headless  OSMesa context + PNG (libspng); SVG and PDF export (cairo)
 pkg_check_modules(SL_OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(SL_SPNG REQUIRED IMPORTED_TARGET spng)
 pkg_check_modules(SL_STB REQUIRED IMPORTED_TARGET stb)
+pkg_check_modules(SL_CAIRO REQUIRED IMPORTED_TARGET cairo)
 
 add_library(sl_gl_api STATIC gl_api.cpp)
 target_include_directories(sl_gl_api PUBLIC ${PROJECT_SOURCE_DIR})
@@ -57,8 +58,10 @@ target_include_directories(sl_viz PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sl_viz PUBLIC sl_model sl_gl_api PRIVATE sl_imgui_core nlohmann_json::nlohmann_json)
 sl_warnings(sl_viz)
 
-add_library(sl_viz_headless STATIC headless_context.cpp headless_renderer.cpp png_io.cpp)
-target_link_libraries(sl_viz_headless PUBLIC sl_viz PRIVATE PkgConfig::SL_OSMESA PkgConfig::SL_SPNG)
+add_library(sl_viz_headless STATIC headless_context.cpp headless_renderer.cpp png_io.cpp
+  vector_export.cpp vector_canvas_svg.cpp vector_canvas_pdf.cpp)
+target_link_libraries(sl_viz_headless PUBLIC sl_viz PRIVATE PkgConfig::SL_OSMESA PkgConfig::SL_SPNG PkgConfig::SL_CAIRO
+  sl_imgui_core)
 sl_warnings(sl_viz_headless)
 
 # VTK export (`spatiallidar export-vtp`). VTK headers stay in vtp_export.cpp, and VTK is

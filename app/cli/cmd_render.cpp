@@ -1,5 +1,6 @@
-// `spatiallidar render`: figures to PNG without a display (OSMesa). One figure, or a
-// batch from an id list and a recipe, rendered by N worker threads with a context each.
+// `spatiallidar render`: figures without a display, as PNG (OSMesa) or as SVG / PDF (vector
+// export of the same figure data), by the output's extension. One figure, or a batch from an
+// id list and a recipe, rendered by N worker threads with a context each.
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -20,9 +22,11 @@
 #include "model/dataset.h"
 #include "model/qa_record.h"
 #include "model/trace.h"
+#include "viz/bev_layers.h"
 #include "viz/figure_builders.h"
 #include "viz/headless.h"
 #include "viz/recipe.h"
+#include "viz/vector_export.h"
 #ifdef SL_HAVE_NET
 #include "app/cli/net_bridge.h"
 #endif
@@ -36,7 +40,8 @@ const char* kUsage =
     "       spatiallidar render --dataroot D --ids FILE [--qa qa.jsonl] [--traces T | --checkpoint C]\n"
     "                           --recipe recipe.json --out DIR [--jobs N]\n"
     "\n"
-    "Renders BEV figures headless (no display needed) to PNG.\n"
+    "Renders BEV figures headless (no display needed): PNG, or SVG / PDF vector files with the\n"
+    "text as text, chosen by the extension of --out (of the recipe's \"out\" in a batch).\n"
     "  KIND: scene (points by height/intensity, boxes by class, ego, range rings),\n"
     "        qa (question/answer, reference/target boxes, relation arrows, truth vs prediction),\n"
     "        scores (a_i over the point tokens), alpha (proposals, j*, NMS radius),\n"
@@ -54,7 +59,7 @@ const char* kUsage =
     "                    blank lines and '#' comments are skipped\n"
     "  --recipe R        figure recipe JSON (see viz/recipe.h): extent, size, colormaps,\n"
     "                    per-sample or shared normalisation, top-k masking, layers, titles\n"
-    "  --out PATH        the PNG (single) or the output folder (batch)\n"
+    "  --out PATH        the figure file: .png, .svg or .pdf (single), or the output folder (batch)\n"
     "  --jobs N          batch worker threads (default 1)\n";
 
 struct Job {
@@ -63,7 +68,15 @@ struct Job {
   const model::QaRecord* qa = nullptr;
   const model::Trace* trace = nullptr;
   std::string out;
+  viz::FigureFormat format = viz::FigureFormat::png;
 };
+
+// The format the output's extension names; any other extension is an error.
+viz::FigureFormat format_of(const std::string& path, const std::string& what) {
+  const auto f = viz::figure_format_for(path);
+  if (!f) throw UsageError(what + " '" + path + "': unknown figure extension (use .png, .svg or .pdf)");
+  return *f;
+}
 
 std::vector<std::pair<std::string, int>> read_ids(const std::string& path) {
   std::ifstream in(path);
@@ -78,19 +91,6 @@ std::vector<std::pair<std::string, int>> read_ids(const std::string& path) {
   }
   if (ids.empty()) throw std::runtime_error(path + ": no ids in the list");
   return ids;
-}
-
-// Range over the batch of one quantity, for "normalisation": "shared".
-viz::ScalarRange span(std::vector<float>& v, float q_lo, float q_hi) {
-  if (v.empty()) return {0, 1};
-  auto at = [&](float q) {
-    const size_t k = std::min(v.size() - 1, size_t(q * float(v.size() - 1) + 0.5f));
-    std::nth_element(v.begin(), v.begin() + long(k), v.end());
-    return v[k];
-  };
-  viz::ScalarRange r{at(q_lo), at(q_hi)};
-  if (!(r.hi > r.lo)) r.hi = r.lo + 1e-3f;
-  return r;
 }
 
 }  // namespace
@@ -110,6 +110,7 @@ int cmd_render(int argc, char** argv) {
   if (args.has("id") && !args.has("qa")) throw UsageError("--id needs --qa FILE");
   const bool batch = args.has("ids");
   const std::string out = args.required("out");
+  if (!batch) format_of(out, "--out");  // before any data is read
 
   viz::Recipe recipe;
   if (args.has("recipe")) recipe = viz::read_recipe(args.required("recipe"));
@@ -235,7 +236,6 @@ int cmd_render(int argc, char** argv) {
   // Output names.
   const std::string kind_name = viz::figure_kind_name(recipe.kind);
   if (batch) {
-    std::filesystem::create_directories(out);
     std::map<std::string, std::string> seen;
     for (auto& j : jobs) {
       const std::string& sample = ds.keyframes[j.scene_index].sample_token;
@@ -243,11 +243,14 @@ int cmd_render(int argc, char** argv) {
                viz::safe_file_name(viz::expand_template(recipe.out_template, j.id, sample, j.qa ? j.qa->question : "",
                                                         kind_name)))
                   .string();
+      j.format = format_of(j.out, "recipe \"out\" gives");
       if (!seen.emplace(j.out, j.id).second)
         throw std::runtime_error("recipe \"out\": ids '" + seen[j.out] + "' and '" + j.id + "' both write " + j.out);
     }
+    std::filesystem::create_directories(out);  // once every name is known to be good
   } else {
     jobs[0].out = out;
+    jobs[0].format = format_of(out, "--out");
   }
 
   // Shared normalisation: one range per quantity over the whole batch.
@@ -265,10 +268,10 @@ int cmd_render(int argc, char** argv) {
         bv.insert(bv.end(), j.trace->beta.begin(), j.trace->beta.end());
       }
     }
-    if (!opt.point_range && !pv.empty()) opt.point_range = span(pv, 0.01f, 0.99f);
-    if (!opt.score_range && !av.empty()) opt.score_range = span(av, 0, 1);
-    if (!opt.alpha_range && !alv.empty()) opt.alpha_range = viz::ScalarRange{0, span(alv, 0, 1).hi};
-    if (!opt.beta_range && !bv.empty()) opt.beta_range = viz::ScalarRange{0, span(bv, 0, 1).hi};
+    if (!opt.point_range && !pv.empty()) opt.point_range = viz::percentile_range(std::move(pv), 0.01f, 0.99f);
+    if (!opt.score_range && !av.empty()) opt.score_range = viz::percentile_range(std::move(av), 0, 1);
+    if (!opt.alpha_range && !alv.empty()) opt.alpha_range = viz::ScalarRange{0, viz::percentile_range(alv, 0, 1).hi};
+    if (!opt.beta_range && !bv.empty()) opt.beta_range = viz::ScalarRange{0, viz::percentile_range(bv, 0, 1).hi};
   }
 
   // Render: each worker owns a headless context (fonts and shaders built once per worker).
@@ -278,8 +281,7 @@ int cmd_render(int argc, char** argv) {
   std::string first_error;
   auto worker = [&]() {
     try {
-      viz::HeadlessRenderer r(opt.width, opt.height);
-      phase("context + renderer");
+      std::unique_ptr<viz::HeadlessRenderer> r;  // made for the first PNG: vector files need no GL
       for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
         {
           std::lock_guard<std::mutex> lk(err_mu);
@@ -299,7 +301,16 @@ int cmd_render(int argc, char** argv) {
           throw std::runtime_error(j.id + ": " + e.what());
         }
         phase("build figure");
-        const viz::Image img = r.render(fig);
+        if (j.format != viz::FigureFormat::png) {
+          viz::write_vector_figure(j.out, fig, j.format);
+          phase("write vector figure");
+          continue;
+        }
+        if (!r) {
+          r = std::make_unique<viz::HeadlessRenderer>(opt.width, opt.height);
+          phase("context + renderer");
+        }
+        const viz::Image img = r->render(fig);
         phase("render + read pixels");
         viz::write_png(j.out, img);
         phase("write png");

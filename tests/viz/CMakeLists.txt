@@ -11,6 +11,8 @@ sl_add_test(NAME viz_figure_test SOURCES figure_test.cpp
             LIBS sl_viz sl_viz_headless sl_viz_test_fixture LABELS viz)
 sl_add_test(NAME viz_golden_test SOURCES golden_test.cpp
             LIBS sl_viz_headless sl_viz_test_fixture LABELS viz)
+sl_add_test(NAME viz_vector_test SOURCES vector_test.cpp
+            LIBS sl_viz_headless sl_viz_test_fixture LABELS viz)
 
 if(TARGET sl_viz_vtp)
   find_package(VTK COMPONENTS IOXML CommonCore CommonDataModel QUIET)

@@ -11,3 +11,6 @@ if(TARGET sl_mod_vtp)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_modules_test.sh $<TARGET_FILE:spatiallidar> ${sl_have_net})
   set_tests_properties(cli_render_modules PROPERTIES LABELS "cli" TIMEOUT 300)
 endif()
+# Vector figures by the output's extension.
+add_test(NAME cli_render_vector COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_vector_test.sh $<TARGET_FILE:spatiallidar>)
+set_tests_properties(cli_render_vector PROPERTIES LABELS "cli" TIMEOUT 120)
