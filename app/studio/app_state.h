@@ -74,14 +74,17 @@ struct HoverInfo {
 };
 
 struct TriageState {
-  std::vector<model::TriageRow> rows;  // one per record, rebuilt when data or labels change
+  // One row per record and side (rebuilt when data, traces or labels change); side A's rows
+  // drive the filter and the sort, side B's are shown beside them when comparing.
+  std::array<std::vector<model::TriageRow>, 2> side_rows;
+  const std::vector<model::TriageRow>& rows() const { return side_rows[0]; }
   std::vector<int> view;               // indices into rows after filter + sort
-  std::vector<model::FailureAnalysis> analyses;
-  std::vector<std::optional<double>> errors;
+  std::array<std::vector<model::FailureAnalysis>, 2> analyses;
+  std::array<std::vector<std::optional<double>>, 2> errors;
   model::TriageFilter filter;
   model::TriageSort sort;
-  model::ErrorHistogram histogram;
-  model::FailureCounts counts;
+  model::ErrorHistogram histogram;     // side A's errors
+  std::array<model::FailureCounts, 2> counts;
   int selected_bar = -1;
   // Edit buffers of the filter widgets.
   int task_combo = 0, class_combo = 0, relation_combo = 0, correct_combo = 0, label_combo = 0;
@@ -94,13 +97,21 @@ struct TriageState {
   bool error_range_active() const { return filter.error_range.has_value(); }
 };
 
+// One side of the comparison (A = 0, B = 1): its traces file, its checkpoint and the last
+// live answer of that checkpoint.
+struct Side {
+  TraceSet traces;
+  LiveModel model;
+  std::optional<model::Trace> live;  // last live answer (overrides the file's trace)
+  std::string live_for;              // record id it answers ("" = a typed question)
+  std::string error;
+  LiveAnswer timing;                 // times of the last live answer
+};
+constexpr int kNumSides = 2;
+const char* side_name(int side);  // "A", "B"
+
 struct LiveState {
-  LiveModel model_a, model_b;
   std::string question;
-  std::optional<model::Trace> trace_a, trace_b;  // last live answers (override the files' traces)
-  std::string trace_a_for, trace_b_for;          // record id the live traces answer ("" = typed question)
-  std::string error_a, error_b;
-  LiveAnswer timing_a, timing_b;          // times of the last live answers
   std::vector<std::string> unknown_words; // named when a typed question is refused
   bool compare = false;  // side-by-side canvases with one shared view
 };
@@ -117,7 +128,8 @@ struct AnnotateInputs {
 
 struct FileInputs {
   bool open = false;  // the Open panel is shown
-  std::string dataroot, qa, checkpoint, checkpoint_b, traces, traces_b;
+  std::string dataroot, qa;
+  std::array<std::string, kNumSides> checkpoint, traces;  // per side
 };
 
 struct FrameStats {
@@ -139,6 +151,7 @@ struct AppState {
   MeasureState measure;
   HoverInfo hover;
   TriageState triage;
+  std::array<Side, kNumSides> sides;
   LiveState live;
   AnnotateInputs annotate;
   FileInputs files;

@@ -36,10 +36,11 @@ viz::ScalarRange point_range_for(const AppState& s) {
 viz::ScalarRange score_range_for(const AppState& s, const model::Trace* t) {
   if (s.layers.shared_scale) {
     // Shared: one range over every trace of the open files (and the live answer).
-    viz::ScalarRange r = s.data.traces_a.a_range;
-    if (!s.data.traces_b.traces.empty()) {
-      r.lo = std::min(r.lo, s.data.traces_b.a_range.lo);
-      r.hi = std::max(r.hi, s.data.traces_b.a_range.hi);
+    viz::ScalarRange r = s.sides[0].traces.a_range;
+    for (int side = 1; side < kNumSides; ++side) {
+      if (s.sides[side].traces.traces.empty()) continue;
+      r.lo = std::min(r.lo, s.sides[side].traces.a_range.lo);
+      r.hi = std::max(r.hi, s.sides[side].traces.a_range.hi);
     }
     if (t && !t->token_a.empty()) {
       const viz::ScalarRange own = viz::token_score_range(*t);
@@ -214,9 +215,9 @@ void draw_one_canvas(AppState& s, int side, const ScreenRect& full) {
   }
   std::vector<std::string> lines;
   if (s.live.compare) {
-    const std::string& label = side == 0 ? (s.live.model_a.loaded() ? s.live.model_a.description() : s.data.traces_a.path)
-                                         : (s.live.model_b.loaded() ? s.live.model_b.description() : s.data.traces_b.path);
-    lines.push_back(std::string(side == 0 ? "A: " : "B: ") + (label.empty() ? "(nothing open)" : label));
+    const Side& sd = s.sides[side];
+    const std::string label = sd.model.loaded() ? sd.model.description() : sd.traces.path;
+    lines.push_back(std::string(side_name(side)) + ": " + (label.empty() ? "(nothing open)" : label));
   }
   if (!s.data.scene_error.empty()) lines.push_back(s.data.scene_error);
   if (hovered) {

@@ -48,15 +48,15 @@ void draw_files_panel(AppState& s, const ScreenRect& r) {
     open_dataroot_action(s, s.files.dataroot);
   if (path_row(s, "QA file (.jsonl)", s.files.qa, RecentKind::qa) && open_qa_action(s, s.files.qa)) {
     refresh_triage(s);
-    if (!s.triage.view.empty()) select_record(s, s.triage.rows[s.triage.view.front()].record);
+    if (!s.triage.view.empty()) select_record(s, s.triage.rows()[s.triage.view.front()].record);
   }
-  if (path_row(s, "Traces A (.jsonl)", s.files.traces, RecentKind::traces)) open_traces_action(s, 0, s.files.traces);
-  if (path_row(s, "Checkpoint A", s.files.checkpoint, RecentKind::checkpoint))
-    open_checkpoint_action(s, 0, s.files.checkpoint);
-  if (path_row(s, "Traces B (comparison)", s.files.traces_b, RecentKind::traces))
-    open_traces_action(s, 1, s.files.traces_b);
-  if (path_row(s, "Checkpoint B (comparison)", s.files.checkpoint_b, RecentKind::checkpoint))
-    open_checkpoint_action(s, 1, s.files.checkpoint_b);
+  for (int side = 0; side < kNumSides; ++side) {
+    const std::string what = std::string(side_name(side)) + (side ? " (comparison)" : "");
+    if (path_row(s, ("Traces " + what + (side ? "" : " (.jsonl)")).c_str(), s.files.traces[side], RecentKind::traces))
+      open_traces_action(s, side, s.files.traces[side]);
+    if (path_row(s, ("Checkpoint " + what).c_str(), s.files.checkpoint[side], RecentKind::checkpoint))
+      open_checkpoint_action(s, side, s.files.checkpoint[side]);
+  }
   ImGui::Separator();
   ImGui::TextWrapped("%s", s.status.c_str());
   ImGui::End();

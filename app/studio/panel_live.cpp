@@ -14,12 +14,13 @@ void draw_record_summary(AppState& s, bool with_trace);
 namespace {
 
 void side_result(AppState& s, int side) {
-  const LiveModel& m = side == 0 ? s.live.model_a : s.live.model_b;
-  const auto& trace = side == 0 ? s.live.trace_a : s.live.trace_b;
-  const auto& err = side == 0 ? s.live.error_a : s.live.error_b;
-  const LiveAnswer& timing = side == 0 ? s.live.timing_a : s.live.timing_b;
-  const TraceSet& file = side == 0 ? s.data.traces_a : s.data.traces_b;
-  ImGui::TextColored({0.0f, 0.45f, 0.70f, 1.0f}, "%s: %s", side == 0 ? "A" : "B",
+  const Side& sd = s.sides[side];
+  const LiveModel& m = sd.model;
+  const auto& trace = sd.live;
+  const auto& err = sd.error;
+  const LiveAnswer& timing = sd.timing;
+  const TraceSet& file = sd.traces;
+  ImGui::TextColored({0.0f, 0.45f, 0.70f, 1.0f}, "%s: %s", side_name(side),
                      m.loaded() ? m.description().c_str() : (file.path.empty() ? "nothing open" : file.path.c_str()));
   if (!err.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.8f, 0.2f, 0.0f, 1.0f));
@@ -50,8 +51,8 @@ void draw_live_panel(AppState& s, const ScreenRect& r) {
   draw_record_summary(s, false);
   ImGui::Separator();
   if (ImGui::Button("Run on selected record")) {
-    run_live(s, 0, "");
-    if (s.live.compare && s.live.model_b.loaded()) run_live(s, 1, "");
+    for (int side = 0; side < kNumSides; ++side)
+      if (side == 0 || (s.live.compare && s.sides[side].model.loaded())) run_live(s, side, "");
   }
   ImGui::TextUnformatted("Ask about this scan:");
   ImGui::PushItemWidth(-1);
@@ -60,8 +61,8 @@ void draw_live_panel(AppState& s, const ScreenRect& r) {
   ImGui::PopItemWidth();
   if ((ImGui::Button("Ask") || enter) && !s.live.question.empty()) {
     s.live.unknown_words.clear();
-    run_live(s, 0, s.live.question);
-    if (s.live.compare && s.live.model_b.loaded()) run_live(s, 1, s.live.question);
+    for (int side = 0; side < kNumSides; ++side)
+      if (side == 0 || (s.live.compare && s.sides[side].model.loaded())) run_live(s, side, s.live.question);
   }
   if (!s.live.unknown_words.empty()) {
     std::string words;

@@ -7,8 +7,10 @@
 #include "app/studio/annotation_bridge.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio_actions.h"
+#include "model/analysis/failure_taxonomy.h"
 #include "model/analysis/prl_ceiling.h"
-#include "model/net/config.h"
+#include "model/analysis/query_metrics.h"
+#include "viz/bev_layers.h"
 
 namespace app {
 
@@ -56,11 +58,12 @@ void draw_record_summary(AppState& s, bool with_trace) {
   if (t->p_coarse) ImGui::Text("p~ = (%.2f, %.2f)%s", (*t->p_coarse)[0], (*t->p_coarse)[1], t->fallback ? " (fallback)" : "");
   ImGui::Text("j* = %d of M = %zu, |N_ref| = %zu", t->j_star, t->proposals.size(), t->beta_index.size());
   ImGui::Text("time: encoder %.1f, LM %.1f, PRL %.1f ms", t->encoder_ms, t->lm_ms, t->prl_ms);
-  for (const auto& row : s.triage.rows) {
+  for (const auto& row : s.triage.rows()) {
     if (row.record != s.selected) continue;
     const auto& m = row.metrics;
-    if (m.error_m) ImGui::Text("error %.2f m   hit @0.5 %s  @1 %s  @2 %s", *m.error_m, m.hit[0] ? "yes" : "no",
-                               m.hit[1] ? "yes" : "no", m.hit[2] ? "yes" : "no");
+    if (m.error_m)
+      ImGui::Text("error %.2f m   hit @%g %s  @%g %s  @%g %s", *m.error_m, model::kHitRadii[0], m.hit[0] ? "yes" : "no",
+                  model::kHitRadii[1], m.hit[1] ? "yes" : "no", model::kHitRadii[2], m.hit[2] ? "yes" : "no");
     if (m.class_correct) ImGui::Text("class %s", *m.class_correct ? "right" : "wrong");
     if (m.answer_correct) ImGui::Text("yes/no %s", *m.answer_correct ? "right" : "wrong");
     const auto& f = row.failure;
@@ -68,9 +71,10 @@ void draw_record_summary(AppState& s, bool with_trace) {
     if (f.loc == model::LocFailure::retrieval_miss)
       ImGui::Text("best positive proposal j=%d has alpha rank %d", f.best_positive, f.best_positive_rank);
     if (f.loc != model::LocFailure::not_applicable) {
-      ImGui::Text("|P+| = %d (%s)", f.num_positive, f.box_known ? "target box + 0.5 m" : "2 m radius, no box");
+      if (f.box_known) ImGui::Text("|P+| = %d (target box + %g m)", f.num_positive, model::kPositiveBoxMargin);
+      else ImGui::Text("|P+| = %d (%g m radius, no box)", f.num_positive, model::kPositiveRadius);
       // How near any beta could bring p^: tells a face-only view (geometry) from a model error.
-      const auto c = model::prl_ceiling(*t, r->target->xy, model::NetConfig{}.r_agg);
+      const auto c = model::prl_ceiling(*t, r->target->xy, viz::trace_r_agg(*t));
       if (c.given_j_star != model::kNoHull)
         ImGui::Text("ceiling: best beta for this j* is %.2f m off", c.given_j_star);
       if (c.best_proposal_j >= 0)

@@ -71,6 +71,23 @@ void draw_filters(AppState& s) {
   t.view_dirty = true;
 }
 
+// The error in metres (red past the largest hit radius), else right / wrong for class and
+// yes/no answers.
+void error_cell(const model::TriageRow& row) {
+  char buf[32];
+  if (row.metrics.error_m) {
+    std::snprintf(buf, sizeof buf, "%.2f", *row.metrics.error_m);
+    const bool bad = *row.metrics.error_m > model::kHitRadii[2];
+    if (bad) ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 40, 0, 255));
+    ImGui::TextUnformatted(buf);
+    if (bad) ImGui::PopStyleColor();
+  } else if (row.metrics.answer_correct) {
+    ImGui::TextUnformatted(*row.metrics.answer_correct ? "right" : "wrong");
+  } else if (row.metrics.class_correct) {
+    ImGui::TextUnformatted(*row.metrics.class_correct ? "right" : "wrong");
+  }
+}
+
 const char* hit_mark(const model::TriageRow& r, int k) {
   if (!r.metrics.error_m) return "";
   return r.metrics.hit[k] ? "yes" : "-";
@@ -81,18 +98,25 @@ void draw_table(AppState& s, float height) {
   const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX | ImGuiTableFlags_Resizable |
                                 ImGuiTableFlags_SizingFixedFit;
-  if (!ImGui::BeginTable("triage", 10, flags, {0, height})) return;
+  // Comparing: side B's error (or right / wrong) in a last column beside A's.
+  const bool both = s.live.compare;
+  const int ncols = both ? 11 : 10;
+  if (!ImGui::BeginTable("triage", ncols, flags, {0, height})) return;
   ImGui::TableSetupScrollFreeze(1, 1);
   const model::TriageColumn cols[10] = {model::TriageColumn::id,       model::TriageColumn::task,
                                         model::TriageColumn::relations, model::TriageColumn::cls,
                                         model::TriageColumn::distance, model::TriageColumn::error,
                                         model::TriageColumn::hit_05,   model::TriageColumn::hit_1,
                                         model::TriageColumn::hit_2,    model::TriageColumn::label};
-  const char* headers[10] = {"id", "task", "relations", "class", "dist m", "error m", "@0.5", "@1", "@2", "label"};
+  char hit_headers[3][16];
+  for (int h = 0; h < 3; ++h) std::snprintf(hit_headers[h], sizeof hit_headers[h], "@%g", model::kHitRadii[h]);
+  const char* headers[10] = {"id", "task", "relations", "class", "dist m", both ? "error A" : "error m",
+                             hit_headers[0], hit_headers[1], hit_headers[2], "label"};
   const float widths[10] = {84, 128, 74, 76, 52, 58, 32, 26, 26, 70};
   for (int c = 0; c < 10; ++c)
     ImGui::TableSetupColumn(headers[c], (c == 0 ? ImGuiTableColumnFlags_DefaultSort : 0) | ImGuiTableColumnFlags_WidthFixed,
                             widths[c], static_cast<ImGuiID>(cols[c]));
+  if (both) ImGui::TableSetupColumn("error B", ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort, 58);
   ImGui::TableHeadersRow();
   if (ImGuiTableSortSpecs* spec = ImGui::TableGetSortSpecs()) {
     if (spec->SpecsDirty && spec->SpecsCount > 0) {
@@ -107,13 +131,13 @@ void draw_table(AppState& s, float height) {
   int selected_pos = -1;
   if (t.scroll_to_selected) {
     for (size_t k = 0; k < t.view.size(); ++k)
-      if (t.rows[t.view[k]].record == s.selected) selected_pos = static_cast<int>(k);
+      if (t.rows()[t.view[k]].record == s.selected) selected_pos = static_cast<int>(k);
     if (selected_pos >= 0) clip.ForceDisplayRangeByIndices(selected_pos, selected_pos + 1);
   }
   char buf[32];
   while (clip.Step()) {
     for (int k = clip.DisplayStart; k < clip.DisplayEnd; ++k) {
-      const model::TriageRow& row = t.rows[t.view[k]];
+      const model::TriageRow& row = t.rows()[t.view[k]];
       ImGui::TableNextRow();
       ImGui::TableSetColumnIndex(0);
       const bool sel = row.record == s.selected;
@@ -143,23 +167,17 @@ void draw_table(AppState& s, float height) {
         ImGui::TextUnformatted(buf);
       }
       ImGui::TableSetColumnIndex(5);
-      if (row.metrics.error_m) {
-        std::snprintf(buf, sizeof buf, "%.2f", *row.metrics.error_m);
-        const bool bad = *row.metrics.error_m > 2.0;
-        if (bad) ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 40, 0, 255));
-        ImGui::TextUnformatted(buf);
-        if (bad) ImGui::PopStyleColor();
-      } else if (row.metrics.answer_correct) {
-        ImGui::TextUnformatted(*row.metrics.answer_correct ? "right" : "wrong");
-      } else if (row.metrics.class_correct) {
-        ImGui::TextUnformatted(*row.metrics.class_correct ? "right" : "wrong");
-      }
+      error_cell(row);
       for (int h = 0; h < 3; ++h) {
         ImGui::TableSetColumnIndex(6 + h);
         ImGui::TextUnformatted(hit_mark(row, h));
       }
       ImGui::TableSetColumnIndex(9);
       ImGui::TextUnformatted(model::label_status_name(row.label));
+      if (both) {
+        ImGui::TableSetColumnIndex(10);
+        error_cell(t.side_rows[1][size_t(t.view[k])]);
+      }
     }
   }
   if (t.scroll_to_selected && selected_pos < 0) t.scroll_to_selected = false;
@@ -167,7 +185,7 @@ void draw_table(AppState& s, float height) {
 }
 
 void draw_taxonomy(AppState& s) {
-  const auto& c = s.triage.counts;
+  const auto& c = s.triage.counts[0];
   ImGui::Text("Failure taxonomy over %d shown rows:", c.total);
   const model::LocFailure kinds[] = {model::LocFailure::proposal_miss, model::LocFailure::retrieval_miss,
                                      model::LocFailure::refinement_miss, model::LocFailure::no_prediction,
@@ -194,6 +212,13 @@ void draw_taxonomy(AppState& s) {
     s.triage.view_dirty = true;
   }
   if (active) ImGui::PopStyleColor();
+  for (int side = 1; side < kNumSides && s.live.compare; ++side) {
+    const auto& b = s.triage.counts[side];
+    std::string line = std::string(side_name(side)) + " on the same rows:";
+    for (int k = 0; k < 5; ++k) line += std::string(k ? ", " : " ") + names[k] + " " + std::to_string(b.count(kinds[k]));
+    line += ", class miss " + std::to_string(b.class_miss);
+    ImGui::TextWrapped("%s", line.c_str());
+  }
 }
 
 void draw_histogram(AppState& s, float height) {
@@ -248,7 +273,7 @@ void draw_triage_panel(AppState& s, const ScreenRect& r) {
   if (s.triage.dirty) refresh_triage(s);
   draw_filters(s);
   if (s.triage.view_dirty) apply_triage_filter(s);
-  ImGui::Text("%zu of %zu records", s.triage.view.size(), s.triage.rows.size());
+  ImGui::Text("%zu of %zu records", s.triage.view.size(), s.triage.rows().size());
   if (s.triage.error_range_active()) {
     ImGui::SameLine();
     ImGui::TextColored({0.84f, 0.37f, 0.0f, 1.0f}, "error in [%.1f, %.1f) m", s.triage.filter.error_range->first,

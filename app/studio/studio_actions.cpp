@@ -26,6 +26,8 @@ void save_recent(AppState& s) {
 
 }  // namespace
 
+const char* side_name(int side) { return side == 0 ? "A" : side == 1 ? "B" : "?"; }
+
 AppState::AppState() = default;
 AppState::~AppState() = default;
 
@@ -48,17 +50,15 @@ void init_state(AppState& s, const StudioArgs& args) {
   };
   if (!args.dataroot.empty()) log(open_dataroot_action(s, args.dataroot));
   if (!args.qa.empty()) log(open_qa_action(s, args.qa));
-  if (!args.traces.empty()) log(open_traces_action(s, 0, args.traces));
-  if (!args.traces_b.empty()) log(open_traces_action(s, 1, args.traces_b));
-  if (!args.checkpoint.empty()) log(open_checkpoint_action(s, 0, args.checkpoint));
-  if (!args.checkpoint_b.empty()) log(open_checkpoint_action(s, 1, args.checkpoint_b));
-  s.live.compare = !args.traces_b.empty() || !args.checkpoint_b.empty();
+  for (int side = 0; side < kNumSides; ++side)
+    if (!args.traces[side].empty()) log(open_traces_action(s, side, args.traces[side]));
+  for (int side = 0; side < kNumSides; ++side)
+    if (!args.checkpoint[side].empty()) log(open_checkpoint_action(s, side, args.checkpoint[side]));
+  s.live.compare = !args.traces[1].empty() || !args.checkpoint[1].empty();
   s.files.dataroot = args.dataroot;
   s.files.qa = args.qa;
   s.files.traces = args.traces;
-  s.files.traces_b = args.traces_b;
   s.files.checkpoint = args.checkpoint;
-  s.files.checkpoint_b = args.checkpoint_b;
   refresh_triage(s);
   if (!args.select.empty()) {
     select_by_id(s, args.select);
@@ -68,17 +68,16 @@ void init_state(AppState& s, const StudioArgs& args) {
       s.startup_failed = true;
     }
   } else if (!s.triage.view.empty()) {
-    select_record(s, s.triage.rows[s.triage.view.front()].record);
+    select_record(s, s.triage.rows()[s.triage.view.front()].record);
   }
   // --live / --ask: what the Live panel's buttons do, with the outcome on the start-up log.
   // Words outside the vocabulary are an answer (named), not a failure; anything else fails.
   auto live = [&s](const std::string& question) {
-    for (int side = 0; side < 2; ++side) {
-      if (side == 1 && !s.live.model_b.loaded()) break;
+    for (int side = 0; side < kNumSides; ++side) {
+      if (side > 0 && !s.sides[side].model.loaded()) break;
       run_live(s, side, question);
       s.startup_log.push_back(live_summary(s, side));
-      const std::string& err = side == 0 ? s.live.error_a : s.live.error_b;
-      if (!err.empty() && s.live.unknown_words.empty()) s.startup_failed = true;
+      if (!s.sides[side].error.empty() && s.live.unknown_words.empty()) s.startup_failed = true;
     }
   };
   if (args.live) live("");
@@ -124,11 +123,11 @@ bool open_qa_action(AppState& s, const std::string& path) {
 
 bool open_traces_action(AppState& s, int side, const std::string& path) {
   try {
-    open_traces(side == 0 ? s.data.traces_a : s.data.traces_b, path);
+    open_traces(s.sides[side].traces, path);
     s.recent.touch(RecentKind::traces, path);
     save_recent(s);
     report(s, "opened " + path + ": " +
-                  std::to_string((side == 0 ? s.data.traces_a : s.data.traces_b).traces.size()) + " traces");
+                  std::to_string(s.sides[side].traces.traces.size()) + " traces");
     if (side == 1) s.live.compare = true;
     s.triage.dirty = true;
     return true;
@@ -140,14 +139,14 @@ bool open_traces_action(AppState& s, int side, const std::string& path) {
 
 bool open_checkpoint_action(AppState& s, int side, const std::string& path) {
   try {
-    (side == 0 ? s.live.model_a : s.live.model_b).load(path);
+    s.sides[side].model.load(path);
     s.recent.touch(RecentKind::checkpoint, path);
     save_recent(s);
     report(s, "loaded checkpoint " + path);
     if (side == 1) s.live.compare = true;
     return true;
   } catch (const std::exception& e) {
-    (side == 0 ? s.live.error_a : s.live.error_b) = e.what();
+    s.sides[side].error = e.what();
     report(s, e.what());
     return false;
   }
@@ -160,12 +159,13 @@ const model::QaRecord* selected_record(const AppState& s) {
 
 const model::Trace* side_trace(const AppState& s, int side) {
   const model::QaRecord* r = selected_record(s);
-  const auto& live = side == 0 ? s.live.trace_a : s.live.trace_b;
-  const auto& live_for = side == 0 ? s.live.trace_a_for : s.live.trace_b_for;
+  const Side& sd = s.sides[side];
+  const auto& live = sd.live;
+  const auto& live_for = sd.live_for;
   if (live && (r ? live_for == r->id : live_for.empty())) return &*live;
   if (live && live_for.empty()) return &*live;  // a typed question about the shown scan
   if (!r) return nullptr;
-  return (side == 0 ? s.data.traces_a : s.data.traces_b).find(r->id);
+  return sd.traces.find(r->id);
 }
 
 void select_record(AppState& s, int record_index) {
@@ -180,8 +180,8 @@ void select_record(AppState& s, int record_index) {
   s.annotate.message.clear();
   // A typed question's answer belongs to the scan it was asked on.
   if (!same_scan) {
-    if (s.live.trace_a_for.empty()) s.live.trace_a.reset();
-    if (s.live.trace_b_for.empty()) s.live.trace_b.reset();
+    for (Side& sd : s.sides)
+      if (sd.live_for.empty()) sd.live.reset();
   }
 }
 
@@ -190,10 +190,10 @@ void select_relative(AppState& s, int step) {
   if (view.empty()) return;
   int pos = -1;
   for (size_t k = 0; k < view.size(); ++k)
-    if (s.triage.rows[view[k]].record == s.selected) pos = static_cast<int>(k);
+    if (s.triage.rows()[view[k]].record == s.selected) pos = static_cast<int>(k);
   int next = pos < 0 ? (step > 0 ? 0 : static_cast<int>(view.size()) - 1) : pos + step;
   next = std::clamp(next, 0, static_cast<int>(view.size()) - 1);
-  select_record(s, s.triage.rows[view[next]].record);
+  select_record(s, s.triage.rows()[view[next]].record);
 }
 
 void select_by_id(AppState& s, const std::string& id) {
@@ -243,39 +243,39 @@ void fit_view(AppState& s) {
     xs.push_back(p.x);
     ys.push_back(p.y);
   }
-  const size_t lo = xs.size() / 100, hi = xs.size() - 1 - xs.size() / 100;
-  std::nth_element(xs.begin(), xs.begin() + lo, xs.end());
-  xmin = xs[lo];
-  std::nth_element(xs.begin(), xs.begin() + hi, xs.end());
-  xmax = xs[hi];
-  std::nth_element(ys.begin(), ys.begin() + lo, ys.end());
-  ymin = ys[lo];
-  std::nth_element(ys.begin(), ys.begin() + hi, ys.end());
-  ymax = ys[hi];
+  const viz::ScalarRange rx = viz::percentile_range(std::move(xs), 0.01f, 0.99f);
+  const viz::ScalarRange ry = viz::percentile_range(std::move(ys), 0.01f, 0.99f);
+  xmin = rx.lo;
+  xmax = rx.hi;
+  ymin = ry.lo;
+  ymax = ry.hi;
   fit_extent(s.view, xmin, xmax, ymin, ymax);
 }
 
 void refresh_triage(AppState& s) {
   auto& t = s.triage;
   const size_t n = s.data.records.size();
-  t.rows.clear();
-  t.analyses.clear();
-  t.errors.clear();
-  t.rows.reserve(n);
+  for (int side = 0; side < kNumSides; ++side) {
+    t.side_rows[side].clear();
+    t.analyses[side].clear();
+    t.errors[side].clear();
+  }
+  t.side_rows[0].reserve(n);
   for (size_t i = 0; i < n; ++i) {
     const model::QaRecord& rec = s.labels ? s.labels->record(static_cast<int>(i)) : s.data.records[i];
-    const model::Trace* trace = nullptr;
-    if (s.live.trace_a && s.live.trace_a_for == rec.id) trace = &*s.live.trace_a;
-    if (!trace) trace = s.data.traces_a.find(rec.id);
     const model::Box* box = nullptr;
     if (rec.target)
       if (const model::Scene* kf = find_keyframe(s.data, rec.sample_token))
         box = model::find_box(*kf, rec.target->annotation_token);
     const model::LabelStatus label = s.labels ? s.labels->status(static_cast<int>(i)) : model::LabelStatus::unreviewed;
     const std::string note = s.labels ? s.labels->note(static_cast<int>(i)) : std::string();
-    t.rows.push_back(model::make_triage_row(static_cast<int>(i), rec, trace, box, label, note));
-    t.analyses.push_back(t.rows.back().failure);
-    t.errors.push_back(t.rows.back().metrics.error_m);
+    for (int side = 0; side < kNumSides; ++side) {
+      const Side& sd = s.sides[side];
+      const model::Trace* trace = sd.live && sd.live_for == rec.id ? &*sd.live : sd.traces.find(rec.id);
+      t.side_rows[side].push_back(model::make_triage_row(static_cast<int>(i), rec, trace, box, label, note));
+      t.analyses[side].push_back(t.side_rows[side].back().failure);
+      t.errors[side].push_back(t.side_rows[side].back().metrics.error_m);
+    }
   }
   t.dirty = false;
   apply_triage_filter(s);
@@ -283,22 +283,23 @@ void refresh_triage(AppState& s) {
 
 void apply_triage_filter(AppState& s) {
   auto& t = s.triage;
-  t.view = model::triage_view(t.rows, t.filter, t.sort);
-  t.counts = model::count_failures(t.analyses, t.view);
+  t.view = model::triage_view(t.rows(), t.filter, t.sort);
+  for (int side = 0; side < kNumSides; ++side) t.counts[side] = model::count_failures(t.analyses[side], t.view);
   // The histogram ignores its own bar filter so every bar stays visible and clickable.
   model::TriageFilter no_bar = t.filter;
   no_bar.error_range.reset();
-  const std::vector<int> hist_rows = t.error_range_active() ? model::triage_view(t.rows, no_bar, t.sort) : t.view;
-  t.histogram = model::build_error_histogram(t.errors, hist_rows, 0.5, 10);
+  const std::vector<int> hist_rows = t.error_range_active() ? model::triage_view(t.rows(), no_bar, t.sort) : t.view;
+  t.histogram = model::build_error_histogram(t.errors[0], hist_rows, 0.5, 10);
   t.view_dirty = false;
 }
 
 void run_live(AppState& s, int side, const std::string& question) {
-  LiveModel& m = side == 0 ? s.live.model_a : s.live.model_b;
-  std::string& err = side == 0 ? s.live.error_a : s.live.error_b;
-  auto& out = side == 0 ? s.live.trace_a : s.live.trace_b;
-  auto& out_for = side == 0 ? s.live.trace_a_for : s.live.trace_b_for;
-  auto& timing = side == 0 ? s.live.timing_a : s.live.timing_b;
+  Side& sd = s.sides[side];
+  LiveModel& m = sd.model;
+  std::string& err = sd.error;
+  auto& out = sd.live;
+  auto& out_for = sd.live_for;
+  auto& timing = sd.timing;
   err.clear();
   const model::QaRecord* r = selected_record(s);
   const std::string q = question.empty() ? (r ? r->question : std::string()) : question;
@@ -326,8 +327,9 @@ void run_live(AppState& s, int side, const std::string& question) {
 }
 
 std::string live_summary(const AppState& s, int side) {
-  const std::string who = side == 0 ? "live A" : "live B";
-  const std::string& err = side == 0 ? s.live.error_a : s.live.error_b;
+  const Side& sd = s.sides[side];
+  const std::string who = std::string("live ") + side_name(side);
+  const std::string& err = sd.error;
   if (!err.empty()) {
     std::string line = who + ": " + err;
     if (!s.live.unknown_words.empty()) {
@@ -336,10 +338,10 @@ std::string live_summary(const AppState& s, int side) {
     }
     return line;
   }
-  const auto& t = side == 0 ? s.live.trace_a : s.live.trace_b;
+  const auto& t = sd.live;
   if (!t) return who + ": no answer yet";
-  const auto& for_id = side == 0 ? s.live.trace_a_for : s.live.trace_b_for;
-  const LiveAnswer& timing = side == 0 ? s.live.timing_a : s.live.timing_b;
+  const auto& for_id = sd.live_for;
+  const LiveAnswer& timing = sd.timing;
   char buf[160];
   std::string line = who + " on " + (for_id.empty() ? std::string("the typed question") : for_id) + ": answer '" +
                      t->answer_text + "'";

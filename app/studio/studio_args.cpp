@@ -74,10 +74,8 @@ StudioArgs parse_studio_args(int argc, char** argv) {
   s.dataroot = args.get("dataroot", "");
   s.version = args.get("version", "");
   s.qa = args.get("qa", "");
-  s.checkpoint = args.get("checkpoint", "");
-  s.checkpoint_b = args.get("checkpoint-b", "");
-  s.traces = args.get("traces", "");
-  s.traces_b = args.get("traces-b", "");
+  s.checkpoint = {args.get("checkpoint", ""), args.get("checkpoint-b", "")};
+  s.traces = {args.get("traces", ""), args.get("traces-b", "")};
   s.screenshot = args.get("screenshot", "");
   s.select = args.get("select", "");
   s.layout = layout_from_name(args.get("layout", "triage"));

@@ -2,6 +2,8 @@
 // what to render. Parsed with app::Args so --help and unknown flags behave like the CLI.
 #pragma once
 
+#include <array>
+
 #include <string>
 
 namespace app {
@@ -16,7 +18,8 @@ Layout layout_from_name(const std::string& name);
 constexpr const char* kLayerKeys[7] = {"points", "boxes", "proposals", "n_ref", "arrows", "pred_truth", "rings"};
 
 struct StudioArgs {
-  std::string dataroot, version, qa, checkpoint, checkpoint_b, traces, traces_b;
+  std::string dataroot, version, qa;
+  std::array<std::string, 2> checkpoint, traces;  // side A (--checkpoint, --traces) and B (--checkpoint-b, ...)
   std::string screenshot;  // non-empty: render one frame headless to this PNG and exit
   std::string select;      // QA id to select at start
   Layout layout = Layout::triage;

@@ -1,5 +1,5 @@
-// What the studio has open: the dataroot's keyframes, the QA records, one or two trace
-// sets, and the scan of the selected keyframe (loaded on demand, one at a time).
+// What the studio has open: the dataroot's keyframes, the QA records (the trace sets are per
+// comparison side, app_state.h), and the scan of the selected keyframe (loaded on demand, one at a time).
 #pragma once
 
 #include <memory>
@@ -34,8 +34,6 @@ struct StudioData {
   std::string qa_path;
   std::vector<model::QaRecord> records;  // as read from the file (the source is never modified)
   std::unordered_map<std::string, size_t> record_by_id;
-
-  TraceSet traces_a, traces_b;  // b: the comparison side
 
   // The keyframe of the selected record with its points (empty scene when unknown).
   model::Scene scene;

@@ -134,7 +134,7 @@ TEST(CanvasTools, HoverReadsTokensProposalsAndBeta) {
   AppState s;
   s.data.records = {record()};
   s.data.scene = scene_with_boxes();
-  s.data.traces_a = traces_from({trace()}, "t.jsonl");
+  s.sides[0].traces = traces_from({trace()}, "t.jsonl");
   s.selected = 0;
   const HoverInfo h = hover_at(s, 0, 6.02, 10.0, 20.0);
   EXPECT_NE(h.box_text.find("pedestrian"), std::string::npos);
@@ -172,4 +172,27 @@ TEST(StudioActions, JKWalkTheFilteredSortedTable) {
   EXPECT_EQ(s.selected, 0);
   select_by_id(s, "tok/single_step/3");
   EXPECT_EQ(s.selected, 3);
+}
+
+TEST(StudioActions, TriageCoversBothSides) {
+  AppState s;
+  s.data.records = {record()};
+  s.data.record_by_id[record().id] = 0;
+  model::Trace far = trace();
+  far.pred_xy = model::Vec2f{9.0f, 10.0f};  // 3 m off the target at (6, 10)
+  s.sides[0].traces = traces_from({trace()}, "a.jsonl");
+  s.sides[1].traces = traces_from({far}, "b.jsonl");
+  refresh_triage(s);
+  ASSERT_EQ(s.triage.side_rows[0].size(), 1u);
+  ASSERT_EQ(s.triage.side_rows[1].size(), 1u);
+  ASSERT_TRUE(s.triage.side_rows[0][0].metrics.error_m && s.triage.side_rows[1][0].metrics.error_m);
+  EXPECT_NEAR(*s.triage.side_rows[0][0].metrics.error_m, 0.2, 1e-4);
+  EXPECT_NEAR(*s.triage.side_rows[1][0].metrics.error_m, 3.0, 1e-4);
+  EXPECT_EQ(s.triage.counts[0].total, 1);
+  EXPECT_EQ(s.triage.counts[1].total, 1);
+  // Side B's live answer replaces its file's trace, as side A's does.
+  s.sides[1].live = trace();
+  s.sides[1].live_for = record().id;
+  refresh_triage(s);
+  EXPECT_NEAR(*s.triage.side_rows[1][0].metrics.error_m, 0.2, 1e-4);
 }

@@ -106,13 +106,17 @@ StudioArgs parse(std::vector<std::string> v) {
 }  // namespace
 
 TEST(StudioArgs, ParsesEveryFlag) {
-  const StudioArgs a = parse({"--dataroot", "/d", "--qa", "q.jsonl", "--traces", "t.jsonl", "--screenshot", "o.png",
+  const StudioArgs a = parse({"--dataroot", "/d", "--qa", "q.jsonl", "--traces", "t.jsonl", "--traces-b", "t2.jsonl",
+                              "--checkpoint-b", "b.ckpt", "--screenshot", "o.png",
                               "--select", "tok/localization/0", "--layout", "annotate", "--size", "1024x640",
                               "--bench-frames", "50", "--bench-sweeps", "10", "--live", "--ask", "Where is the car?",
                               "--redraw", "full", "--layers", "points,n_ref"});
   EXPECT_EQ(a.dataroot, "/d");
   EXPECT_EQ(a.qa, "q.jsonl");
-  EXPECT_EQ(a.traces, "t.jsonl");
+  EXPECT_EQ(a.traces[0], "t.jsonl");
+  EXPECT_EQ(a.traces[1], "t2.jsonl");  // side B
+  EXPECT_EQ(a.checkpoint[0], "");
+  EXPECT_EQ(a.checkpoint[1], "b.ckpt");
   EXPECT_EQ(a.screenshot, "o.png");
   EXPECT_EQ(a.select, "tok/localization/0");
   EXPECT_EQ(a.layout, Layout::annotate);
