@@ -26,6 +26,18 @@ BoxGlyph box_glyph(const model::Box& b) {
 
 }  // namespace
 
+Marker make_marker(Vec2 xy, MarkerShape shape, float size_px, Rgba fill, Rgba edge, float edge_px, std::string label) {
+  Marker m;
+  m.xy = xy;
+  m.shape = shape;
+  m.size_px = size_px;
+  m.fill = fill;
+  m.edge = edge;
+  m.edge_px = edge_px;
+  m.label = std::move(label);
+  return m;
+}
+
 LayerStyle layer_style(const FigureOptions& opt) {
   LayerStyle st;
   st.k = std::max(0.5f, std::min(opt.width, opt.height) / 1024.0f);
@@ -147,14 +159,8 @@ void add_range_rings(Panel& p, float max_r) {
 }
 
 void add_ego(Panel& p, const LayerStyle& st) {
-  Marker m;
-  m.xy = {0, 0};
-  m.shape = MarkerShape::ego;
-  m.size_px = std::max(14.0f, 22.0f * st.k);
-  m.fill = {20, 20, 20, 255};
-  m.edge = {255, 255, 255, 255};
-  m.edge_px = 1.5f;
-  p.markers.push_back(m);
+  p.markers.push_back(make_marker({0, 0}, MarkerShape::ego, std::max(14.0f, 22.0f * st.k), {20, 20, 20, 255},
+                                  {255, 255, 255, 255}, 1.5f));
   if (st.legend) p.legend.push_back({"ego / LiDAR (+y forward)", {20, 20, 20, 255}, LegendSwatch::marker, MarkerShape::ego});
 }
 
@@ -186,12 +192,8 @@ void add_role_boxes(Panel& p, const model::Scene& s, const model::QaRecord& qa, 
       g.label = role + ": " + o->cls;
       p.boxes.push_back(g);
     } else {
-      Marker m;
-      m.xy = v2(o->xy);
-      m.shape = MarkerShape::square;
-      m.fill = c;
-      m.label = role + ": " + o->cls;
-      p.markers.push_back(m);
+      p.markers.push_back(make_marker(v2(o->xy), MarkerShape::square, 12.0f, c, {255, 255, 255, 255}, 1.5f,
+                                      role + ": " + o->cls));
     }
     if (st.legend) p.legend.push_back({role + " (" + o->cls + ")", c, LegendSwatch::box});
   };
@@ -229,27 +231,16 @@ void add_relations(Panel& p, const model::QaRecord& qa, const LayerStyle& st) {
     p.arrows.push_back(a);
   }
   if (qa.query_xy) {
-    Marker m;
-    m.xy = v2(*qa.query_xy);
-    m.shape = MarkerShape::diamond;
-    m.size_px = std::max(10.0f, 14.0f * st.k);
-    m.fill = {30, 30, 30, 255};
-    m.label = "query point";
-    p.markers.push_back(m);
+    p.markers.push_back(make_marker(v2(*qa.query_xy), MarkerShape::diamond, std::max(10.0f, 14.0f * st.k),
+                                    {30, 30, 30, 255}, {255, 255, 255, 255}, 1.5f, "query point"));
   }
   if (chain.size() >= 2 && st.legend) p.legend.push_back({"relation step", {30, 30, 30, 255}, LegendSwatch::line});
 }
 
 void add_truth(Panel& p, const model::QaRecord& qa, const LayerStyle& st) {
   if (!qa.target) return;
-  Marker m;
-  m.xy = v2(qa.target->xy);
-  m.shape = MarkerShape::plus;
-  m.size_px = std::max(10.0f, 14.0f * st.k);
-  m.fill = {0, 0, 0, 255};
-  m.edge = {255, 255, 255, 255};
-  m.edge_px = 1;
-  p.markers.push_back(m);
+  p.markers.push_back(
+      make_marker(v2(qa.target->xy), MarkerShape::plus, std::max(10.0f, 14.0f * st.k), {0, 0, 0, 255}, {255, 255, 255, 255}, 1));
   if (st.legend) p.legend.push_back({"true centre", {0, 0, 0, 255}, LegendSwatch::marker, MarkerShape::plus});
 }
 
@@ -274,14 +265,8 @@ void add_hit_rings(Panel& p, const model::QaRecord& qa, const LayerStyle& st) {
 
 void add_prediction(Panel& p, const model::QaRecord* qa, const model::Trace& t, const LayerStyle& st) {
   if (!t.pred_xy) return;
-  Marker m;
-  m.xy = *t.pred_xy;
-  m.shape = MarkerShape::star;
-  m.size_px = std::max(14.0f, 20.0f * st.k);
-  m.fill = role_color("prediction");
-  m.edge = {20, 20, 20, 255};
-  m.edge_px = 1;
-  p.markers.push_back(m);
+  p.markers.push_back(make_marker(*t.pred_xy, MarkerShape::star, std::max(14.0f, 20.0f * st.k), role_color("prediction"),
+                                  {20, 20, 20, 255}, 1));
   if (qa && qa->target) {
     Polyline l;
     l.pts = {*t.pred_xy, v2(qa->target->xy)};

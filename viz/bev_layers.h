@@ -27,6 +27,10 @@ struct LayerStyle {
 // k from the figure size (at least 0.5), legend and colour bar from its layers.
 LayerStyle layer_style(const FigureOptions& opt);
 
+// A marker glyph (edge_px 0: no edge).
+Marker make_marker(Vec2 xy, MarkerShape shape, float size_px, Rgba fill, Rgba edge, float edge_px,
+                   std::string label = "");
+
 // ---- colour ranges
 // Lower and upper percentile of the finite values of `v` (q in [0,1]); {0,1} when empty.
 ScalarRange percentile_range(std::vector<float> v, float q_lo, float q_hi);

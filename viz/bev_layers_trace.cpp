@@ -69,22 +69,10 @@ void add_proposals(Panel& p, const model::Trace& t, const ColorScale& scale, int
     l.color = {60, 60, 60, 160};
     l.line_px = 1;
     p.polylines.push_back(l);
-    Marker seed;
-    seed.xy = pr.o;
-    seed.shape = MarkerShape::cross;
-    seed.size_px = std::max(5.0f, 7.0f * k);
-    seed.fill = {60, 60, 60, 220};
-    seed.edge_px = 0;
-    p.markers.push_back(seed);
-    Marker c;
-    c.xy = pr.p;
-    c.shape = MarkerShape::circle;
+    p.markers.push_back(make_marker(pr.o, MarkerShape::cross, std::max(5.0f, 7.0f * k), {60, 60, 60, 220}, {}, 0));
     const float share = std::sqrt(std::max(0.0f, pr.alpha) / amax);
-    c.size_px = (5.0f + 17.0f * share) * k;
-    c.fill = scale.color(pr.alpha);
-    c.edge = {30, 30, 30, 255};
-    c.edge_px = 1;
-    p.markers.push_back(c);
+    p.markers.push_back(
+        make_marker(pr.p, MarkerShape::circle, (5.0f + 17.0f * share) * k, scale.color(pr.alpha), {30, 30, 30, 255}, 1));
   }
   // The top-k by alpha: a short rank label beside the centre (the values are in the legend).
   for (int n = 0; n < std::min<int>(label_top_k, int(order.size())); ++n) {
@@ -106,15 +94,7 @@ void add_proposals(Panel& p, const model::Trace& t, const ColorScale& scale, int
   nms.line_px = 1.5f;
   nms.dashed = true;
   p.circles.push_back(nms);
-  Marker m;
-  m.xy = js.p;
-  m.shape = MarkerShape::circle;
-  m.size_px = (24.0f + 4) * k;
-  m.fill = {0, 0, 0, 0};
-  m.edge = {0, 0, 0, 255};
-  m.edge_px = 2.5f;
-  m.label = "j*";
-  p.markers.push_back(m);
+  p.markers.push_back(make_marker(js.p, MarkerShape::circle, (24.0f + 4) * k, {0, 0, 0, 0}, {0, 0, 0, 255}, 2.5f, "j*"));
 }
 
 std::vector<LegendEntry> proposal_legend(const model::Trace& t, const ColorScale& scale, int label_top_k) {
@@ -135,15 +115,9 @@ std::vector<LegendEntry> proposal_legend(const model::Trace& t, const ColorScale
 
 void add_coarse(Panel& p, const model::Trace& t, bool labelled, const LayerStyle& st) {
   if (!t.p_coarse) return;
-  Marker m;
-  m.xy = *t.p_coarse;
-  m.shape = MarkerShape::diamond;
-  m.size_px = labelled ? std::max(10.0f, 14.0f * st.k) : std::max(12.0f, 16.0f * st.k);
-  m.fill = {255, 255, 255, 255};
-  m.edge = {0, 0, 0, 255};
-  m.edge_px = labelled ? 1.5f : 2.0f;
-  if (labelled) m.label = "p~";
-  p.markers.push_back(m);
+  p.markers.push_back(make_marker(*t.p_coarse, MarkerShape::diamond,
+                                  labelled ? std::max(10.0f, 14.0f * st.k) : std::max(12.0f, 16.0f * st.k),
+                                  {255, 255, 255, 255}, {0, 0, 0, 255}, labelled ? 1.5f : 2.0f, labelled ? "p~" : ""));
 }
 
 Vec2 n_ref_centre(const model::Trace& t) {
