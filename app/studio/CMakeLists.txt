@@ -29,6 +29,9 @@ add_library(sl_studio_core STATIC
   point_colouring.cpp
   recent_files.cpp
   studio_actions.cpp
+  studio_live.cpp
+  studio_selection.cpp
+  studio_triage.cpp
   studio_args.cpp
   studio_data.cpp
   studio_ui.cpp
