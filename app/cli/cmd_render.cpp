@@ -93,25 +93,8 @@ std::vector<std::pair<std::string, int>> read_ids(const std::string& path) {
   return ids;
 }
 
-}  // namespace
-
-int cmd_render(int argc, char** argv) {
-  Args args(argc, argv, kUsage);
-  if (args.help()) {
-    std::printf("%s", kUsage);
-    return 0;
-  }
-  args.reject_unknown({"dataroot", "format", "version", "sample", "qa", "id", "traces", "checkpoint", "figure", "out",
-                       "size", "ids", "recipe", "jobs", "coloring", "extent", "title"});
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
-  if (args.has("traces") && args.has("checkpoint")) throw UsageError("give --traces or --checkpoint, not both");
-  if (args.has("ids") && (args.has("id") || args.has("sample")))
-    throw UsageError("--ids renders a batch; do not combine it with --id or --sample");
-  if (args.has("id") && !args.has("qa")) throw UsageError("--id needs --qa FILE");
-  const bool batch = args.has("ids");
-  const std::string out = args.required("out");
-  if (!batch) format_of(out, "--out");  // before any data is read
-
+// The figure settings: the recipe (if any) with the flags over it.
+viz::Recipe recipe_from(const Args& args) {
   viz::Recipe recipe;
   if (args.has("recipe")) recipe = viz::read_recipe(args.required("recipe"));
   if (args.has("figure")) {
@@ -134,73 +117,91 @@ int cmd_render(int argc, char** argv) {
   }
   if (args.has("extent")) opt.extent_m = float(args.get_double("extent", 0));
   if (args.has("title")) recipe.title_template = args.required("title");
-  const int jobs_n = int(std::clamp(args.get_int("jobs", 1), 1L, 64L));
+  return recipe;
+}
 
-  // SL_RENDER_TIMING=1: one stderr line per phase (where the whole-process time goes).
-  const bool timing = std::getenv("SL_RENDER_TIMING") != nullptr;
-  auto t_last = std::chrono::steady_clock::now();
-  std::clock_t c_last = std::clock();
-  auto phase = [&](const char* what) {
-    if (!timing) return;
+// SL_RENDER_TIMING=1: one stderr line per phase (where the whole-process time goes).
+class PhaseTimer {
+ public:
+  PhaseTimer() : on_(std::getenv("SL_RENDER_TIMING") != nullptr) {}
+  void operator()(const char* what) {
+    if (!on_) return;
     const auto now = std::chrono::steady_clock::now();
     const std::clock_t c = std::clock();
     std::fprintf(stderr, "render timing: %-22s wall %7.1f ms  cpu %7.1f ms\n", what,
-                 std::chrono::duration<double, std::milli>(now - t_last).count(),
-                 1000.0 * double(c - c_last) / CLOCKS_PER_SEC);
-    t_last = now;
-    c_last = c;
-  };
-  phase("process start");
+                 std::chrono::duration<double, std::milli>(now - t_last_).count(),
+                 1000.0 * double(c - c_last_) / CLOCKS_PER_SEC);
+    t_last_ = now;
+    c_last_ = c;
+  }
 
-  // Data.
-  const model::LoadOptions lo = dataset_options(args);
-  model::Dataset ds = model::load_dataset(lo);
-  if (ds.keyframes.empty()) throw model::DataError(lo.dataroot + ": no keyframes to draw");
-  phase("load_dataset");
+ private:
+  bool on_;
+  std::chrono::steady_clock::time_point t_last_ = std::chrono::steady_clock::now();
+  std::clock_t c_last_ = std::clock();
+};
+
+// The dataset, the QA records and the traces a render draws from, with their indexes.
+struct RenderInputs {
+  std::string dataroot, qa_path, traces_path;
+  model::Dataset ds;
   std::map<std::string, size_t> by_token;
-  for (size_t i = 0; i < ds.keyframes.size(); ++i) by_token[ds.keyframes[i].sample_token] = i;
-  auto scene_of = [&](const std::string& token, const std::string& where) {
-    auto it = by_token.find(token);
-    if (it == by_token.end())
-      throw model::DataError(where + ": sample token '" + token + "' is not a keyframe of " + lo.dataroot + " (" +
-                             std::to_string(ds.keyframes.size()) + " keyframes)");
-    return it->second;
-  };
-
   std::vector<model::QaRecord> records;
   std::map<std::string, const model::QaRecord*> by_id;
-  if (args.has("qa")) {
-    records = model::read_qa_jsonl(args.required("qa"));
-    for (const auto& r : records) by_id[r.id] = &r;
-  }
   std::vector<model::Trace> traces;
   std::map<std::string, const model::Trace*> trace_of;
-  if (args.has("traces")) {
-    traces = model::read_traces_jsonl(args.required("traces"));
-    for (const auto& t : traces) trace_of[t.qa_id] = &t;
-  }
+  std::vector<model::Trace> computed;  // traces of --checkpoint, one per job
 
-  // Jobs.
+  size_t scene_of(const std::string& token, const std::string& where) const {
+    auto it = by_token.find(token);
+    if (it == by_token.end())
+      throw model::DataError(where + ": sample token '" + token + "' is not a keyframe of " + dataroot + " (" +
+                             std::to_string(ds.keyframes.size()) + " keyframes)");
+    return it->second;
+  }
+};
+
+void load_inputs(const Args& args, RenderInputs& in, PhaseTimer& phase) {
+  const model::LoadOptions lo = dataset_options(args);
+  in.dataroot = lo.dataroot;
+  in.ds = model::load_dataset(lo);
+  if (in.ds.keyframes.empty()) throw model::DataError(lo.dataroot + ": no keyframes to draw");
+  phase("load_dataset");
+  for (size_t i = 0; i < in.ds.keyframes.size(); ++i) in.by_token[in.ds.keyframes[i].sample_token] = i;
+  if (args.has("qa")) {
+    in.qa_path = args.required("qa");
+    in.records = model::read_qa_jsonl(in.qa_path);
+    for (const auto& r : in.records) in.by_id[r.id] = &r;
+  }
+  if (args.has("traces")) {
+    in.traces_path = args.required("traces");
+    in.traces = model::read_traces_jsonl(in.traces_path);
+    for (const auto& t : in.traces) in.trace_of[t.qa_id] = &t;
+  }
+}
+
+// One job per id of --ids, or the one figure of --id / --sample.
+std::vector<Job> make_jobs(const Args& args, const RenderInputs& in, bool batch) {
   std::vector<Job> jobs;
   auto add_job = [&](const std::string& id, const std::string& where) {
     Job j;
     j.id = id;
-    if (args.has("qa")) {
-      auto it = by_id.find(id);
-      if (it == by_id.end())
-        throw model::DataError(where + ": id '" + id + "' is not in " + args.required("qa") + " (" +
-                               std::to_string(records.size()) + " records)");
+    if (!in.qa_path.empty()) {
+      auto it = in.by_id.find(id);
+      if (it == in.by_id.end())
+        throw model::DataError(where + ": id '" + id + "' is not in " + in.qa_path + " (" +
+                               std::to_string(in.records.size()) + " records)");
       j.qa = it->second;
-      j.scene_index = scene_of(j.qa->sample_token, where);
-      if (args.has("traces")) {
-        auto t = trace_of.find(id);
-        if (t == trace_of.end())
-          throw model::DataError(args.required("traces") + ": no trace for id '" + id + "' (" +
-                                 std::to_string(traces.size()) + " traces)");
+      j.scene_index = in.scene_of(j.qa->sample_token, where);
+      if (!in.traces_path.empty()) {
+        auto t = in.trace_of.find(id);
+        if (t == in.trace_of.end())
+          throw model::DataError(in.traces_path + ": no trace for id '" + id + "' (" + std::to_string(in.traces.size()) +
+                                 " traces)");
         j.trace = t->second;
       }
     } else {
-      j.scene_index = scene_of(id, where);
+      j.scene_index = in.scene_of(id, where);
     }
     jobs.push_back(j);
   };
@@ -209,86 +210,99 @@ int cmd_render(int argc, char** argv) {
     for (const auto& [id, line] : read_ids(ids_path)) add_job(id, ids_path + ":" + std::to_string(line));
   } else if (args.has("id")) {
     add_job(args.required("id"), "--id");
-    if (args.has("sample") && ds.keyframes[jobs[0].scene_index].sample_token != args.required("sample"))
+    if (args.has("sample") && in.ds.keyframes[jobs[0].scene_index].sample_token != args.required("sample"))
       throw UsageError("--sample " + args.required("sample") + " is not the sample of record " + args.required("id"));
   } else {
     Job j;
-    j.scene_index = args.has("sample") ? scene_of(args.required("sample"), "--sample") : 0;
-    j.id = ds.keyframes[j.scene_index].sample_token;
+    j.scene_index = args.has("sample") ? in.scene_of(args.required("sample"), "--sample") : 0;
+    j.id = in.ds.keyframes[j.scene_index].sample_token;
     jobs.push_back(j);
   }
+  return jobs;
+}
 
-  // Traces computed now (one session, scans encoded once each), before the parallel part.
-  std::vector<model::Trace> computed;
-  if (args.has("checkpoint")) {
+// --checkpoint: the traces computed now (one session, scans encoded once each), before the
+// parallel part.
+void compute_traces(const Args& args, RenderInputs& in, std::vector<Job>& jobs) {
+  if (!args.has("checkpoint")) return;
 #ifdef SL_HAVE_NET
-    // libtorch is loaded here, and only here (libspatiallidar_net.so).
-    std::vector<NetTraceJob> net_jobs;
-    for (const auto& j : jobs) net_jobs.push_back({j.scene_index, j.qa});
-    computed = net_traces(args.required("checkpoint"), ds, net_jobs);
-    for (size_t i = 0; i < jobs.size(); ++i) jobs[i].trace = &computed[i];
+  // libtorch is loaded here, and only here (libspatiallidar_net.so).
+  std::vector<NetTraceJob> net_jobs;
+  for (const auto& j : jobs) net_jobs.push_back({j.scene_index, j.qa});
+  in.computed = net_traces(args.required("checkpoint"), in.ds, net_jobs);
+  for (size_t i = 0; i < jobs.size(); ++i) jobs[i].trace = &in.computed[i];
 #else
-    throw UsageError("--checkpoint needs a build with the network (configure with -DSL_WITH_TORCH=ON so sl_net is "
-                     "built); this build can draw a traces file: --traces T");
+  (void)in;
+  (void)jobs;
+  throw UsageError("--checkpoint needs a build with the network (configure with -DSL_WITH_TORCH=ON so sl_net is "
+                   "built); this build can draw a traces file: --traces T");
 #endif
-  }
+}
 
-  // Output names.
-  const std::string kind_name = viz::figure_kind_name(recipe.kind);
-  if (batch) {
-    std::map<std::string, std::string> seen;
-    for (auto& j : jobs) {
-      const std::string& sample = ds.keyframes[j.scene_index].sample_token;
-      j.out = (std::filesystem::path(out) /
-               viz::safe_file_name(viz::expand_template(recipe.out_template, j.id, sample, j.qa ? j.qa->question : "",
-                                                        kind_name)))
-                  .string();
-      j.format = format_of(j.out, "recipe \"out\" gives");
-      if (!seen.emplace(j.out, j.id).second)
-        throw std::runtime_error("recipe \"out\": ids '" + seen[j.out] + "' and '" + j.id + "' both write " + j.out);
-    }
-    std::filesystem::create_directories(out);  // once every name is known to be good
-  } else {
+// Each job's file and format: --out itself, or in a batch the recipe's "out" inside --out DIR
+// (made once every name is known to be good and distinct).
+void name_outputs(std::vector<Job>& jobs, const RenderInputs& in, const viz::Recipe& recipe, const std::string& out,
+                  bool batch) {
+  if (!batch) {
     jobs[0].out = out;
     jobs[0].format = format_of(out, "--out");
+    return;
   }
+  const std::string kind_name = viz::figure_kind_name(recipe.kind);
+  std::map<std::string, std::string> seen;
+  for (auto& j : jobs) {
+    const std::string& sample = in.ds.keyframes[j.scene_index].sample_token;
+    j.out = (std::filesystem::path(out) /
+             viz::safe_file_name(
+                 viz::expand_template(recipe.out_template, j.id, sample, j.qa ? j.qa->question : "", kind_name)))
+                .string();
+    j.format = format_of(j.out, "recipe \"out\" gives");
+    if (!seen.emplace(j.out, j.id).second)
+      throw std::runtime_error("recipe \"out\": ids '" + seen[j.out] + "' and '" + j.id + "' both write " + j.out);
+  }
+  std::filesystem::create_directories(out);
+}
 
-  // Shared normalisation: one range per quantity over the whole batch.
-  if (recipe.normalisation == viz::Normalisation::shared) {
-    std::vector<float> pv, av, alv, bv;
-    for (const auto& j : jobs) {
-      if (!opt.point_range) {
-        model::Scene s = ds.keyframes[j.scene_index];
-        model::load_points(s);
-        for (const auto& p : s.points) pv.push_back(opt.coloring == viz::PointColoring::height ? p.z : p.intensity);
-      }
-      if (j.trace) {
-        av.insert(av.end(), j.trace->token_a.begin(), j.trace->token_a.end());
-        for (const auto& pr : j.trace->proposals) alv.push_back(pr.alpha);
-        bv.insert(bv.end(), j.trace->beta.begin(), j.trace->beta.end());
-      }
+// "normalisation": "shared": one range per quantity over the whole batch.
+void share_ranges(viz::FigureOptions& opt, const std::vector<Job>& jobs, const RenderInputs& in) {
+  std::vector<float> pv, av, alv, bv;
+  for (const auto& j : jobs) {
+    if (!opt.point_range) {
+      model::Scene s = in.ds.keyframes[j.scene_index];
+      model::load_points(s);
+      for (const auto& p : s.points) pv.push_back(viz::scan_value(p, opt.coloring));
     }
-    if (!opt.point_range && !pv.empty()) opt.point_range = viz::percentile_range(std::move(pv), 0.01f, 0.99f);
-    if (!opt.score_range && !av.empty()) opt.score_range = viz::percentile_range(std::move(av), 0, 1);
-    if (!opt.alpha_range && !alv.empty()) opt.alpha_range = viz::ScalarRange{0, viz::percentile_range(alv, 0, 1).hi};
-    if (!opt.beta_range && !bv.empty()) opt.beta_range = viz::ScalarRange{0, viz::percentile_range(bv, 0, 1).hi};
+    if (j.trace) {
+      av.insert(av.end(), j.trace->token_a.begin(), j.trace->token_a.end());
+      for (const auto& pr : j.trace->proposals) alv.push_back(pr.alpha);
+      bv.insert(bv.end(), j.trace->beta.begin(), j.trace->beta.end());
+    }
   }
+  if (!opt.point_range && !pv.empty()) opt.point_range = viz::percentile_range(std::move(pv), 0.01f, 0.99f);
+  if (!opt.score_range && !av.empty()) opt.score_range = viz::percentile_range(std::move(av), 0, 1);
+  if (!opt.alpha_range && !alv.empty()) opt.alpha_range = viz::ScalarRange{0, viz::percentile_range(alv, 0, 1).hi};
+  if (!opt.beta_range && !bv.empty()) opt.beta_range = viz::ScalarRange{0, viz::percentile_range(bv, 0, 1).hi};
+}
 
-  // Render: each worker owns a headless context (fonts and shaders built once per worker).
-  const auto t0 = std::chrono::steady_clock::now();
+// Each worker owns a headless context (fonts and shaders built once per worker), made for its
+// first PNG: vector files need no GL. The first error stops every worker and is rethrown.
+void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz::Recipe& recipe, int n_threads,
+                 PhaseTimer& phase) {
+  const viz::FigureOptions& opt = recipe.options;
+  const std::string kind_name = viz::figure_kind_name(recipe.kind);
   std::atomic<size_t> next{0};
   std::mutex err_mu;
   std::string first_error;
   auto worker = [&]() {
     try {
-      std::unique_ptr<viz::HeadlessRenderer> r;  // made for the first PNG: vector files need no GL
+      std::unique_ptr<viz::HeadlessRenderer> r;
       for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
         {
           std::lock_guard<std::mutex> lk(err_mu);
           if (!first_error.empty()) return;
         }
         const Job& j = jobs[i];
-        model::Scene s = ds.keyframes[j.scene_index];
+        model::Scene s = in.ds.keyframes[j.scene_index];
         model::load_points(s);
         phase("load_points");
         viz::FigureOptions o = opt;
@@ -320,7 +334,6 @@ int cmd_render(int argc, char** argv) {
       if (first_error.empty()) first_error = e.what();
     }
   };
-  const int n_threads = std::min<int>(jobs_n, int(jobs.size()));
   if (n_threads <= 1) {
     worker();
   } else {
@@ -329,10 +342,45 @@ int cmd_render(int argc, char** argv) {
     for (auto& t : pool) t.join();
   }
   if (!first_error.empty()) throw std::runtime_error(first_error);
+}
+
+}  // namespace
+
+int cmd_render(int argc, char** argv) {
+  Args args(argc, argv, kUsage);
+  if (args.help()) {
+    std::printf("%s", kUsage);
+    return 0;
+  }
+  args.reject_unknown({"dataroot", "format", "version", "sample", "qa", "id", "traces", "checkpoint", "figure", "out",
+                       "size", "ids", "recipe", "jobs", "coloring", "extent", "title"});
+  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  if (args.has("traces") && args.has("checkpoint")) throw UsageError("give --traces or --checkpoint, not both");
+  if (args.has("ids") && (args.has("id") || args.has("sample")))
+    throw UsageError("--ids renders a batch; do not combine it with --id or --sample");
+  if (args.has("id") && !args.has("qa")) throw UsageError("--id needs --qa FILE");
+  const bool batch = args.has("ids");
+  const std::string out = args.required("out");
+  if (!batch) format_of(out, "--out");  // before any data is read
+  viz::Recipe recipe = recipe_from(args);
+  const int jobs_n = int(std::clamp(args.get_int("jobs", 1), 1L, 64L));
+
+  PhaseTimer phase;
+  phase("process start");
+  RenderInputs in;
+  load_inputs(args, in, phase);
+  std::vector<Job> jobs = make_jobs(args, in, batch);
+  compute_traces(args, in, jobs);
+  name_outputs(jobs, in, recipe, out, batch);
+  if (recipe.normalisation == viz::Normalisation::shared) share_ranges(recipe.options, jobs, in);
+
+  const auto t0 = std::chrono::steady_clock::now();
+  const int n_threads = std::min<int>(jobs_n, int(jobs.size()));
+  render_jobs(jobs, in, recipe, n_threads, phase);
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (batch)
-    std::fprintf(stderr, "wrote %zu %s figures to %s in %.2f s (%d jobs)\n", jobs.size(), kind_name.c_str(), out.c_str(),
-                 secs, n_threads);
+    std::fprintf(stderr, "wrote %zu %s figures to %s in %.2f s (%d jobs)\n", jobs.size(),
+                 viz::figure_kind_name(recipe.kind), out.c_str(), secs, n_threads);
   return 0;
 }
 
