@@ -1,5 +1,6 @@
-// Builds each figure kind of the figures issue as plain data from a scene, a QA record
-// and a trace (SPEC-MODEL section 6). No GL here: the result goes to GlRenderer.
+// Builds each figure kind as plain data from a scene, a QA record and a trace (SPEC-MODEL
+// section 6), out of the layers of bev_layers.h. No GL here: the result goes to GlRenderer
+// (PNG) or to vector_export.h (SVG, PDF).
 #pragma once
 
 #include <optional>

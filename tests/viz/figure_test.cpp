@@ -228,6 +228,28 @@ TEST(Png, RoundTripAndErrors) {
 
 namespace {
 
+TEST(Recipe, LayerSwitchesReachTheFigure) {
+  // The layers the studio toggles switch off in a recipe too: no proposals, no j*, no p~.
+  const viz::Recipe r = viz::parse_recipe(R"({"figure": "alpha", "layers": {"proposals": false, "prediction": false,
+                                              "hit_rings": false, "relations": false, "n_ref": false}})",
+                                          "r.json");
+  EXPECT_FALSE(r.options.layers.proposals);
+  EXPECT_FALSE(r.options.layers.n_ref);
+  const auto fx = viz_test::make_fixture();
+  const viz::Panel on = viz::build_alpha_figure(fx.scene, &fx.qa, &fx.trace, viz::FigureOptions{}).panels.at(0);
+  const viz::Panel off = viz::build_alpha_figure(fx.scene, &fx.qa, &fx.trace, r.options).panels.at(0);
+  auto has_label = [](const viz::Panel& p, const std::string& l) {
+    for (const auto& m : p.markers)
+      if (m.label == l) return true;
+    return false;
+  };
+  EXPECT_TRUE(has_label(on, "j*"));
+  EXPECT_TRUE(has_label(on, "p~"));
+  EXPECT_FALSE(has_label(off, "j*"));
+  EXPECT_FALSE(has_label(off, "p~"));
+  EXPECT_TRUE(off.circles.empty());  // neither r_NMS nor the hit rings
+}
+
 TEST(Recipe, ParsesEveryKeyAndRejectsBadOnes) {
   const viz::Recipe r = viz::parse_recipe(
       R"({"figure": "alpha", "size": 800, "extent_m": 20, "colormap": "cividis", "score_colormap": "magma",
