@@ -83,7 +83,9 @@ TEST(BevPanel, EachLayerAddsItsGlyphs) {
   const viz::Panel p = build_bev_panel(in, all);
   ASSERT_FALSE(p.points.empty());
   EXPECT_EQ(p.points[0].xy.size(), sc.points.size());
-  EXPECT_EQ(p.boxes.size(), 2u);
+  ASSERT_EQ(p.boxes.size(), 4u);  // two class boxes, then the reference and the target by role
+  EXPECT_EQ(p.boxes[2].label, "reference: car");
+  EXPECT_EQ(p.boxes[3].label, "target: pedestrian");
   EXPECT_EQ(p.arrows.size(), 1u);  // reference -> target
   EXPECT_EQ(p.arrows[0].label, "right");
   Layers none;
@@ -96,12 +98,27 @@ TEST(BevPanel, EachLayerAddsItsGlyphs) {
   EXPECT_LT(q.circles.size(), p.circles.size());  // error rings and N_ref gone
   // a_i colouring adds the point tokens as their own layer.
   Layers ai;
-  ai.colour = PointColour::a_i;
+  ai.colour = viz::PointColoring::a_i;
   const viz::Panel a = build_bev_panel(in, ai);
   ASSERT_EQ(a.points.size(), 2u);
   EXPECT_EQ(a.points[1].name, "a_i");
   EXPECT_EQ(a.points[1].xy.size(), t.token_c.size());
   EXPECT_NE(bev_panel_key(in, all), bev_panel_key(in, ai));
+}
+
+TEST(BevPanel, RoleBoxesFallBackToTheBoxAtTheObjectsCentre) {
+  // KITTI ids and hand-built records carry no annotation token: the box at the centre is used.
+  const model::Scene sc = scene_with_boxes();
+  model::QaRecord r = record();
+  r.target->annotation_token.clear();
+  r.reference->annotation_token = "not-a-box-token";
+  BevInputs in;
+  in.scene = &sc;
+  in.record = &r;
+  const viz::Panel p = build_bev_panel(in, Layers{});
+  int roles = 0;
+  for (const auto& b : p.boxes) roles += b.label == "target: pedestrian" || b.label == "reference: car";
+  EXPECT_EQ(roles, 2);
 }
 
 TEST(CanvasTools, BoxUnderThePointHonoursYawAndPrefersTheSmallest) {
@@ -117,7 +134,7 @@ TEST(CanvasTools, HoverReadsTokensProposalsAndBeta) {
   AppState s;
   s.data.records = {record()};
   s.data.scene = scene_with_boxes();
-  s.data.traces_a = traces_from({trace()}, "t.jsonl");
+  s.sides[0].traces = traces_from({trace()}, "t.jsonl");
   s.selected = 0;
   const HoverInfo h = hover_at(s, 0, 6.02, 10.0, 20.0);
   EXPECT_NE(h.box_text.find("pedestrian"), std::string::npos);
@@ -155,4 +172,27 @@ TEST(StudioActions, JKWalkTheFilteredSortedTable) {
   EXPECT_EQ(s.selected, 0);
   select_by_id(s, "tok/single_step/3");
   EXPECT_EQ(s.selected, 3);
+}
+
+TEST(StudioActions, TriageCoversBothSides) {
+  AppState s;
+  s.data.records = {record()};
+  s.data.record_by_id[record().id] = 0;
+  model::Trace far = trace();
+  far.pred_xy = model::Vec2f{9.0f, 10.0f};  // 3 m off the target at (6, 10)
+  s.sides[0].traces = traces_from({trace()}, "a.jsonl");
+  s.sides[1].traces = traces_from({far}, "b.jsonl");
+  refresh_triage(s);
+  ASSERT_EQ(s.triage.side_rows[0].size(), 1u);
+  ASSERT_EQ(s.triage.side_rows[1].size(), 1u);
+  ASSERT_TRUE(s.triage.side_rows[0][0].metrics.error_m && s.triage.side_rows[1][0].metrics.error_m);
+  EXPECT_NEAR(*s.triage.side_rows[0][0].metrics.error_m, 0.2, 1e-4);
+  EXPECT_NEAR(*s.triage.side_rows[1][0].metrics.error_m, 3.0, 1e-4);
+  EXPECT_EQ(s.triage.counts[0].total, 1);
+  EXPECT_EQ(s.triage.counts[1].total, 1);
+  // Side B's live answer replaces its file's trace, as side A's does.
+  s.sides[1].live = trace();
+  s.sides[1].live_for = record().id;
+  refresh_triage(s);
+  EXPECT_NEAR(*s.triage.side_rows[1][0].metrics.error_m, 0.2, 1e-4);
 }

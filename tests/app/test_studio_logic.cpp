@@ -9,6 +9,7 @@
 
 #include "app/cli/args.h"
 #include "app/studio/bev_view.h"
+#include "viz/bev_layers.h"
 #include "app/studio/frame_timer.h"
 #include "app/studio/point_colouring.h"
 #include "app/studio/recent_files.h"
@@ -105,13 +106,17 @@ StudioArgs parse(std::vector<std::string> v) {
 }  // namespace
 
 TEST(StudioArgs, ParsesEveryFlag) {
-  const StudioArgs a = parse({"--dataroot", "/d", "--qa", "q.jsonl", "--traces", "t.jsonl", "--screenshot", "o.png",
+  const StudioArgs a = parse({"--dataroot", "/d", "--qa", "q.jsonl", "--traces", "t.jsonl", "--traces-b", "t2.jsonl",
+                              "--checkpoint-b", "b.ckpt", "--screenshot", "o.png",
                               "--select", "tok/localization/0", "--layout", "annotate", "--size", "1024x640",
                               "--bench-frames", "50", "--bench-sweeps", "10", "--live", "--ask", "Where is the car?",
                               "--redraw", "full", "--layers", "points,n_ref"});
   EXPECT_EQ(a.dataroot, "/d");
   EXPECT_EQ(a.qa, "q.jsonl");
-  EXPECT_EQ(a.traces, "t.jsonl");
+  EXPECT_EQ(a.traces[0], "t.jsonl");
+  EXPECT_EQ(a.traces[1], "t2.jsonl");  // side B
+  EXPECT_EQ(a.checkpoint[0], "");
+  EXPECT_EQ(a.checkpoint[1], "b.ckpt");
   EXPECT_EQ(a.screenshot, "o.png");
   EXPECT_EQ(a.select, "tok/localization/0");
   EXPECT_EQ(a.layout, Layout::annotate);
@@ -187,10 +192,10 @@ TEST(PointColouring, PerSampleRangeIgnoresOutliers) {
   std::vector<model::LidarPoint> pts;
   for (int i = 0; i < 1000; ++i) pts.push_back({0, 0, static_cast<float>(i % 100) * 0.01f, 10.f, 0});
   pts[0].z = 500;  // one wild return
-  const ScaleRange r = sample_range(pts, PointColour::height);
+  const viz::ScalarRange r = viz::scan_range(pts, viz::PointColoring::height);
   EXPECT_LT(r.hi, 1.01f);
   EXPECT_GE(r.lo, 0.0f);
-  const ScaleRange shared = shared_range(PointColour::height);
+  const viz::ScalarRange shared = shared_range(viz::PointColoring::height);
   EXPECT_LT(shared.lo, shared.hi);
 }
 
