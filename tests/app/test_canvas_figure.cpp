@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "app/studio/app_state.h"
 #include "app/studio/bev_panel.h"
@@ -118,49 +119,44 @@ viz::FigureLayers figure_layers(std::initializer_list<bool viz::FigureLayers::*>
   return l;
 }
 
-TEST_F(CanvasFigure, QaLayersMatchTheQaFigure) {
-  // Boxes with roles, relation arrows from the query point, the true centre, p^ and hit rings.
-  const Layers l = only({&Layers::boxes, &Layers::arrows, &Layers::pred_truth, &Layers::error_rings});
-  const Compared c = canvas_vs_figure(l, viz::FigureKind::qa, figure_layers({&viz::FigureLayers::points}));
-  EXPECT_GT(c.drawn, 2000);
-  EXPECT_EQ(c.differing, 0);
+using FL = viz::FigureLayers;
+
+// Each shared layer against the figure kind that draws it, everything else off on both sides.
+struct SharedCase {
+  const char* what;
+  Layers canvas;
+  viz::FigureKind kind;
+  viz::FigureLayers figure;
+  int min_drawn;  // pixels the layers must cover (the comparison is not of two empty plots)
+};
+
+std::vector<SharedCase> shared_cases() {
+  Layers scan = only({&Layers::points});
+  scan.range_rings = true;
+  Layers beta = only({&Layers::points, &Layers::n_ref});
+  beta.colour = viz::PointColoring::beta;
+  Layers scores = only({&Layers::points});
+  scores.colour = viz::PointColoring::a_i;
+  return {
+      {"boxes with roles, relations from the query point, truth, p^, hit rings",
+       only({&Layers::boxes, &Layers::arrows, &Layers::pred_truth, &Layers::error_rings}), viz::FigureKind::qa,
+       figure_layers({&FL::points}), 2000},
+      {"the scan by height and the range rings", scan, viz::FigureKind::scene, figure_layers({&FL::boxes}), 2000},
+      {"proposals by alpha_j, j*, r_NMS, p~", only({&Layers::proposals}), viz::FigureKind::alpha,
+       figure_layers({&FL::points, &FL::boxes, &FL::prediction, &FL::hit_rings}), 500},
+      {"beta on N_ref and the r_agg circle", beta, viz::FigureKind::beta,
+       figure_layers({&FL::boxes, &FL::proposals, &FL::prediction, &FL::hit_rings}), 2000},
+      {"a_i on the point tokens", scores, viz::FigureKind::scores, figure_layers({&FL::boxes}), 2000},
+  };
 }
 
-TEST_F(CanvasFigure, ScanColouringMatchesTheSceneFigure) {
-  Layers l = only({&Layers::points});
-  l.range_rings = true;
-  const Compared c = canvas_vs_figure(l, viz::FigureKind::scene, figure_layers({&viz::FigureLayers::boxes}));
-  EXPECT_GT(c.drawn, 2000);
-  EXPECT_EQ(c.differing, 0);
-}
-
-TEST_F(CanvasFigure, ProposalsMatchTheAlphaFigure) {
-  const Layers l = only({&Layers::proposals});
-  const Compared c = canvas_vs_figure(
-      l, viz::FigureKind::alpha,
-      figure_layers({&viz::FigureLayers::points, &viz::FigureLayers::boxes, &viz::FigureLayers::prediction,
-                     &viz::FigureLayers::hit_rings}));
-  EXPECT_GT(c.drawn, 500);
-  EXPECT_EQ(c.differing, 0);
-}
-
-TEST_F(CanvasFigure, BetaColouringAndNRefMatchTheBetaFigure) {
-  Layers l = only({&Layers::points, &Layers::n_ref});
-  l.colour = viz::PointColoring::beta;
-  const Compared c = canvas_vs_figure(
-      l, viz::FigureKind::beta,
-      figure_layers({&viz::FigureLayers::boxes, &viz::FigureLayers::proposals, &viz::FigureLayers::prediction,
-                     &viz::FigureLayers::hit_rings}));
-  EXPECT_GT(c.drawn, 2000);
-  EXPECT_EQ(c.differing, 0);
-}
-
-TEST_F(CanvasFigure, ScoreColouringMatchesTheScoresFigure) {
-  Layers l = only({&Layers::points});
-  l.colour = viz::PointColoring::a_i;
-  const Compared c = canvas_vs_figure(l, viz::FigureKind::scores, figure_layers({&viz::FigureLayers::boxes}));
-  EXPECT_GT(c.drawn, 2000);
-  EXPECT_EQ(c.differing, 0);
+TEST_F(CanvasFigure, SharedLayersMatchTheFigurePixelForPixel) {
+  for (const SharedCase& c : shared_cases()) {
+    SCOPED_TRACE(c.what);
+    const Compared d = canvas_vs_figure(c.canvas, c.kind, c.figure);
+    EXPECT_GT(d.drawn, c.min_drawn);
+    EXPECT_EQ(d.differing, 0);
+  }
 }
 
 TEST_F(CanvasFigure, ALayerOnOneSideOnlyIsSeen) {
