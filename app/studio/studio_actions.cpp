@@ -89,90 +89,96 @@ void init_state(AppState& s, const StudioArgs& args) {
   }
 }
 
-bool open_dataroot_action(AppState& s, const std::string& path) {
+namespace {
+
+// Runs `open` (which throws with the file and what is wrong), then remembers `path` among the
+// recent files of `kind` and reports `done()`; an error becomes the status line instead.
+template <class Open, class Done>
+bool open_file(AppState& s, RecentKind kind, const std::string& path, Open open, Done done) {
   try {
-    open_dataroot(s.data, path);
-    s.recent.touch(RecentKind::dataroot, path);
+    open();
+    s.recent.touch(kind, path);
     save_recent(s);
-    report(s, "opened " + path + ": " + std::to_string(s.data.dataset->keyframes.size()) + " keyframes");
-    s.triage.dirty = true;
-    s.fit_requested = true;
+    report(s, done());
     return true;
   } catch (const std::exception& e) {
     report(s, e.what());
     return false;
   }
+}
+
+}  // namespace
+
+bool open_dataroot_action(AppState& s, const std::string& path) {
+  return open_file(
+      s, RecentKind::dataroot, path,
+      [&] {
+        open_dataroot(s.data, path);
+        s.triage.dirty = true;
+        s.fit_requested = true;
+      },
+      [&] { return "opened " + path + ": " + std::to_string(s.data.dataset->keyframes.size()) + " keyframes"; });
 }
 
 bool open_qa_action(AppState& s, const std::string& path) {
-  try {
-    open_qa(s.data, path);
-    std::string restored;
-    s.labels = AnnotationBridge::open(path, s.data.records, &restored);
-    s.recent.touch(RecentKind::qa, path);
-    save_recent(s);
-    report(s, "opened " + path + ": " + std::to_string(s.data.records.size()) + " records" +
-                  (restored.empty() ? "" : "; " + restored));
-    s.selected = -1;
-    s.triage.dirty = true;
-    return true;
-  } catch (const std::exception& e) {
-    report(s, e.what());
-    return false;
-  }
+  std::string restored;
+  return open_file(
+      s, RecentKind::qa, path,
+      [&] {
+        open_qa(s.data, path);
+        s.labels = AnnotationBridge::open(path, s.data.records, &restored);
+        s.selected = -1;
+        s.triage.dirty = true;
+      },
+      [&] {
+        return "opened " + path + ": " + std::to_string(s.data.records.size()) + " records" +
+               (restored.empty() ? "" : "; " + restored);
+      });
 }
 
 bool open_traces_action(AppState& s, int side, const std::string& path) {
-  try {
-    open_traces(s.sides[side].traces, path);
-    s.recent.touch(RecentKind::traces, path);
-    save_recent(s);
-    report(s, "opened " + path + ": " +
-                  std::to_string(s.sides[side].traces.traces.size()) + " traces");
-    if (side == 1) s.live.compare = true;
-    s.triage.dirty = true;
-    return true;
-  } catch (const std::exception& e) {
-    report(s, e.what());
-    return false;
-  }
+  return open_file(
+      s, RecentKind::traces, path,
+      [&] {
+        open_traces(s.sides[side].traces, path);
+        if (side > 0) s.live.compare = true;
+        s.triage.dirty = true;
+      },
+      [&] { return "opened " + path + ": " + std::to_string(s.sides[side].traces.traces.size()) + " traces"; });
 }
 
 bool open_checkpoint_action(AppState& s, int side, const std::string& path) {
-  try {
-    s.sides[side].model.load(path);
-    s.recent.touch(RecentKind::checkpoint, path);
-    save_recent(s);
-    report(s, "loaded checkpoint " + path);
-    if (side == 1) s.live.compare = true;
-    return true;
-  } catch (const std::exception& e) {
-    s.sides[side].error = e.what();
-    report(s, e.what());
-    return false;
-  }
+  s.sides[side].error.clear();
+  const bool ok = open_file(
+      s, RecentKind::checkpoint, path,
+      [&] {
+        s.sides[side].model.load(path);
+        if (side > 0) s.live.compare = true;
+      },
+      [&] { return "loaded checkpoint " + path; });
+  if (!ok) s.sides[side].error = s.status;
+  return ok;
 }
 
-void undo_action(AppState& s) {
-  if (!s.labels || !s.labels->can_undo()) {
-    s.status = "nothing to undo";
+namespace {
+
+// Undo (step = -1) or redo (+1) of the label journal; the record it touched is named.
+void step_journal(AppState& s, int step) {
+  const bool undo = step < 0;
+  if (!s.labels || !(undo ? s.labels->can_undo() : s.labels->can_redo())) {
+    s.status = undo ? "nothing to undo" : "nothing to redo";
     return;
   }
-  const int idx = s.labels->undo();
+  const int idx = undo ? s.labels->undo() : s.labels->redo();
   s.triage.dirty = true;
   s.annotate.loaded_for.clear();
-  s.status = "undone (record " + (idx >= 0 ? s.data.records[idx].id : std::string("?")) + ")";
+  s.status = std::string(undo ? "undone" : "redone") + " (record " +
+             (idx >= 0 ? s.data.records[idx].id : std::string("?")) + ")";
 }
 
-void redo_action(AppState& s) {
-  if (!s.labels || !s.labels->can_redo()) {
-    s.status = "nothing to redo";
-    return;
-  }
-  const int idx = s.labels->redo();
-  s.triage.dirty = true;
-  s.annotate.loaded_for.clear();
-  s.status = "redone (record " + (idx >= 0 ? s.data.records[idx].id : std::string("?")) + ")";
-}
+}  // namespace
+
+void undo_action(AppState& s) { step_journal(s, -1); }
+void redo_action(AppState& s) { step_journal(s, +1); }
 
 }  // namespace app
