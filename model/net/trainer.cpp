@@ -32,14 +32,20 @@ struct ScanItem {
   PointTokens tokens;  // cached when the encoder is frozen
 };
 
-// A digest of everything the run's gradient steps depend on besides the seed: the config,
-// and per scan (in training order) its token, point file size and every question record.
+// A digest of everything the run's gradient steps depend on besides the seed: the config, the
+// point augmentation, and per scan (in training order) its token, point file size and every question record.
 // A resumed run refuses other data, so "same losses as an uninterrupted run" can hold.
-std::string training_data_digest(const NetConfig& cfg, const std::map<std::string, ScanItem>& items,
-                                 const std::vector<QaRecord>& records) {
+std::string training_data_digest(const NetConfig& cfg, const PointAugment& aug,
+                                 const std::map<std::string, ScanItem>& items, const std::vector<QaRecord>& records) {
   std::map<std::string, const QaRecord*> by_id;
   for (const auto& r : records) by_id[r.id] = &r;
   uint64_t h = fnv1a64(config_to_json(cfg));
+  if (aug.enabled) {  // the augmented points are part of what a step sees
+    char a[256];
+    std::snprintf(a, sizeof a, "augment %g %g %g %g %g %g %d", aug.dropout, aug.jitter_m, aug.intensity_scale_lo,
+                  aug.intensity_scale_hi, aug.intensity_offset, aug.thin_chance, aug.thin_rings_max);
+    h = fnv1a64(a, h);
+  }
   for (const auto& [token, item] : items) {
     h = fnv1a64(token, h);
     const auto& pts = item.scene->points;
@@ -162,7 +168,7 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
   sum.total_steps = total;
   sum.scans = static_cast<int>(scans.size());
   sum.questions = nq;
-  const std::string digest = training_data_digest(cfg, items, data.records);
+  const std::string digest = training_data_digest(cfg, opt.augment, items, data.records);
   sum.data_digest = digest;
   if (resuming) check_resume(resume_ck.state, total, digest, opt);
   RunningMean m_loss, m_lm, m_l1, m_con, m_acc;
