@@ -141,7 +141,7 @@ Figure build_realism_figure(const model::RealismReport& r, int width, int height
   f.title = buf;
 
   {  // points per ring
-    Panel p = base_panel("Points per ring (share of the scan)");
+    Panel p = base_panel("Returns per ring beyond 1.6 m (share of the scan's points)");
     const double hi = max_of(r.rings) * 1.1;
     Axes ax{-0.5, 31.5, hi};
     draw_axes(p, ax, "ring (0 = lowest beam)", "share", {0, 4, 8, 12, 16, 20, 24, 28, 31}, {}, share_ticks(hi));

@@ -115,11 +115,12 @@ KeyframeRealism measure_keyframe_realism(const Scene& scene) {
   const std::vector<bool> ground = realism_ground_mask(pts);
   std::vector<double> zs, is;
   zs.reserve(pts.size()), is.reserve(pts.size());
-  int in_box = 0, clutter = 0, on_ground = 0;
+  int in_box = 0, clutter = 0, on_ground = 0, near = 0;
   for (size_t i = 0; i < pts.size(); ++i) {
     const LidarPoint& p = pts[i];
     const int ring = std::clamp(static_cast<int>(std::lround(p.ring)), 0, kRealismRings - 1);
-    k.ring_share[ring] += 1;
+    if (p.x * p.x + p.y * p.y < kRealismNear * kRealismNear) ++near;
+    else k.ring_share[ring] += 1;
     const int hb = std::clamp(static_cast<int>(std::floor((p.z - kRealismHeightLo) / kRealismHeightStep)), 0,
                               kRealismHeightBins - 1);
     k.height_share[hb] += 1;
@@ -135,7 +136,7 @@ KeyframeRealism measure_keyframe_realism(const Scene& scene) {
   const double n = static_cast<double>(pts.size());
   normalise(k.ring_share, n), normalise(k.height_share, n), normalise(k.intensity_share, n);
   k.z_median = median(zs), k.intensity_median = median(is);
-  k.in_box_share = in_box / n, k.clutter_share = clutter / n, k.ground_share = on_ground / n;
+  k.in_box_share = in_box / n, k.clutter_share = clutter / n, k.ground_share = on_ground / n, k.near_share = near / n;
   for (size_t j = 0; j < scene.boxes.size(); ++j) {
     const Box& b = scene.boxes[j];
     const int g = object_group(b);
@@ -243,8 +244,11 @@ RealismReport compare_realism(const std::vector<KeyframeRealism>& sim, const std
     r.stats.push_back(make_stat(name, what, s, q, true, min_sim));
   };
   scalar("points", "points per keyframe", [](const KeyframeRealism& k) { return double(k.points); });
-  distance("ring_distance", "points per ring: distance (TV) to the pooled simulated profile", &KeyframeRealism::ring_share);
-  scalar("upper_ring_share", "share of points on rings 16-31 (the upper half of the beams)",
+  scalar("near_share", "share of points within 1.6 m of the sensor (ego body, no-return placeholders)",
+         [](const KeyframeRealism& k) { return k.near_share; });
+  distance("ring_distance", "returns (beyond 1.6 m) per ring: distance (half L1) to the pooled simulated profile",
+           &KeyframeRealism::ring_share);
+  scalar("upper_ring_share", "share of points that are returns on rings 16-31 (the upper half of the beams)",
          [](const KeyframeRealism& k) {
            double s = 0;
            for (int i = kRealismRings / 2; i < kRealismRings; ++i) s += k.ring_share[i];
@@ -278,7 +282,7 @@ RealismReport compare_realism(const std::vector<KeyframeRealism>& sim, const std
                                 min_sim));
   }
 
-  r.rings = share_curve("points per ring", sim, real, &KeyframeRealism::ring_share, 0, 1);
+  r.rings = share_curve("returns per ring", sim, real, &KeyframeRealism::ring_share, 0, 1);
   r.height = share_curve("height z (m)", sim, real, &KeyframeRealism::height_share,
                          kRealismHeightLo + kRealismHeightStep / 2, kRealismHeightStep);
   r.intensity = share_curve("intensity bin", sim, real, &KeyframeRealism::intensity_share, 0, 1);

@@ -19,6 +19,9 @@ constexpr int kRealismIntensityBins = 16;     // log-like edges, see realism_int
 constexpr double kRealismGroundCell = 4.0;    // ground: 5th percentile of z per 4 m cell
 constexpr double kRealismGroundLift = 0.3;    // ... plus 0.3 m
 constexpr double kRealismObjectRange = 50.0;  // objects farther than this are not counted
+// Points nearer than this (BEV) to the sensor are the ego's body and, on nuScenes scans, the
+// placeholders written for rays without a return; "returns" below are the points beyond.
+constexpr double kRealismNear = 1.6;
 
 // Object groups of the per-object statistics ("car", "pedestrian", "barrier").
 const std::vector<std::string>& realism_object_groups();
@@ -37,13 +40,14 @@ struct RealismObject {
 struct KeyframeRealism {
   std::string sample_token;
   int points = 0;
-  std::vector<double> ring_share;       // kRealismRings
+  std::vector<double> ring_share;       // kRealismRings: returns on each ring / points
   std::vector<double> height_share;     // kRealismHeightBins
   std::vector<double> intensity_share;  // kRealismIntensityBins
   double z_median = 0, intensity_median = 0;
   double in_box_share = 0;   // points inside any annotated box (any category)
   double clutter_share = 0;  // points above the ground rule in no box
   double ground_share = 0;   // points at or below the ground rule
+  double near_share = 0;     // points within kRealismNear of the sensor
   std::vector<RealismObject> objects;  // boxes of the object groups within kRealismObjectRange
 };
 

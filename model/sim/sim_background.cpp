@@ -101,12 +101,12 @@ void build_curb_strip(SimWorld& w, SimRng& rng, int side, const SimSpan& span) {
         const float paint = static_cast<float>(rng.uniform(100, 220));
         w.statics.push_back(sim_box(u, v, 0, 0.03, 0.35, 2.0, 2.7, kSegManmade, paint));
         if (rng.chance(0.3)) w.statics.push_back(sim_box(u, v, 0, 0.03, 0.3, 1.4, 1.9, kSegManmade, paint));
-      } else if (p < 0.72) {
+      } else if (p < 0.76) {
         add_tree(w, rng, u, v);
-      } else if (p < 0.80) {  // bollards at the kerb
+      } else if (p < 0.82) {  // bollards at the kerb
         for (int i = 0; i < rng.range(2, 5); ++i)
           w.statics.push_back(sim_cylinder(u + 1.5 * i, v - side * 0.15, 0.08, 0, 0.95, kSegManmade, 60));
-      } else if (p < 0.86) {
+      } else if (p < 0.87) {
         add_bush(w, rng, u, v);
       } else if (p < 0.91 && walk > 3.0) {
         add_bench(w, rng, u, v + side * 0.6, side);

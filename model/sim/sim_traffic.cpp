@@ -249,8 +249,9 @@ void build_vehicles(SimWorld& w, SimRng& rng) {
       }
     }
   }
+  // The work site first: parked cars that would overlap it are the ones dropped.
+  if (rng.chance(w.quiet ? 0.25 : 0.6)) build_work_site(w, rng);
   for (int side = -1; side <= 1; side += 2) build_parked_rows(w, rng, side, span);
-  if (rng.chance(w.quiet ? 0.15 : 0.4)) build_work_site(w, rng);
 }
 
 void build_traffic(SimWorld& w, SimRng& rng) {

@@ -15,7 +15,7 @@ constexpr double kPi = 3.14159265358979323846;
 // each a facade box (windows, doors, shop fronts), with an occasional low wall or fence.
 void add_building(SimWorld& w, SimRng& rng, double u_mid, double width, double front, int side, double setback) {
   const double depth = rng.uniform(8, 20);
-  const double height = rng.uniform(5, 28);
+  const double height = rng.chance(0.3) ? rng.uniform(20, 45) : rng.uniform(5, 22);
   const float reflect = static_cast<float>(rng.uniform(8, 55));
   const float cell_u = static_cast<float>(rng.uniform(2.4, 4.2)), cell_z = static_cast<float>(rng.uniform(3.0, 3.8));
   const int segments = width < 10 ? 1 : rng.range(1, 4);
@@ -214,7 +214,7 @@ SimWorld build_sim_world(uint64_t seed, int scene_index, int frames) {
   w.gx0 = rng.uniform(300, 2000);
   w.gy0 = rng.uniform(600, 1800);
 
-  w.quiet = rng.chance(0.3);
+  w.quiet = rng.chance(0.25);
   r.crown = rng.uniform(0.0, 0.05);
   r.sag = rng.chance(0.7) ? rng.uniform(-6e-4, 6e-4) : 0.0;
   r.crown_ref = std::clamp(w.ego_v, r.v_right, r.v_left);

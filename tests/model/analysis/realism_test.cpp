@@ -163,7 +163,11 @@ TEST(Realism, RealKeyframeNumbers) {
   const auto k = measure_root(root.string());
   ASSERT_EQ(k.size(), 1u);
   EXPECT_EQ(k[0].points, 34688);
-  for (double share : k[0].ring_share) EXPECT_NEAR(share, 1.0 / 32, 1e-9);  // 1084 returns on every ring
+  // 1084 points on every ring, a quarter of them the ego's roof and no-return placeholders.
+  double returns = 0;
+  for (double share : k[0].ring_share) returns += share;
+  EXPECT_NEAR(returns + k[0].near_share, 1.0, 1e-9);
+  EXPECT_NEAR(k[0].near_share, 0.244, 0.01);
   EXPECT_NEAR(k[0].clutter_share, 0.47, 0.01);
   // The boxes' num_lidar_pts sum to 1009 (2.9 %); the recount in the sensor frame (yaw only)
   // finds 990 points in boxes.
