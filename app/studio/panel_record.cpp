@@ -60,10 +60,10 @@ void draw_record_summary(AppState& s, bool with_trace) {
     model::ObjectShares z;
     model::add_scan_proposals(s.data.scene, *t, z);
     model::add_question_argmax(s.data.scene, *t, z);
-    ImGui::Text("proposals on objects (box + 0.5 m): %d of %d (%.0f %%)", z.proposals_on_object, z.proposals,
-                100.0 * z.proposal_share());
-    ImGui::Text("argmax-alpha proposal j=%d: %s", model::argmax_alpha(*t),
-                z.argmax_on_object ? "on an annotated object" : "on no annotated object");
+    ImGui::TextWrapped("proposals on objects (box + 0.5 m): %d of %d (%.0f %%)", z.proposals_on_object, z.proposals,
+                       100.0 * z.proposal_share());
+    ImGui::TextWrapped("argmax-alpha proposal j=%d: %s", model::argmax_alpha(*t),
+                       z.argmax_on_object ? "on an annotated object" : "on no annotated object");
   }
   ImGui::Text("time: encoder %.1f, LM %.1f, PRL %.1f ms", t->encoder_ms, t->lm_ms, t->prl_ms);
   for (const auto& row : s.triage.rows) {
