@@ -1,6 +1,8 @@
 # The `spatiallidar` program itself, run as a user would.
 add_test(NAME cli_info COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/info_test.sh $<TARGET_FILE:spatiallidar>)
 set_tests_properties(cli_info PROPERTIES LABELS "cli" TIMEOUT 120)
+add_test(NAME cli_realism COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/realism_test.sh $<TARGET_FILE:spatiallidar>)
+set_tests_properties(cli_realism PROPERTIES LABELS "cli" TIMEOUT 120)
 # What the program loads: no libtorch / PCL / VTK for `render`, modules named when missing.
 set(sl_have_net 0)
 if(TARGET sl_mod_net)
