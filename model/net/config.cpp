@@ -66,7 +66,7 @@ NetConfig tiny_config() {
   X(lm_heads) X(d_ff) X(max_text_len) X(fourier_bands_c) X(M) X(r_nms) X(r_agg) X(eta) X(B) \
   X(R) X(d_attn) X(min_ref_points) X(lambda_prl) X(lambda_con) X(tau) X(pos_box_margin)      \
   X(pos_radius_no_box) X(lr_lm) X(lr_encoder) X(weight_decay) X(warmup_ratio) X(adam_beta1)  \
-  X(adam_beta2) X(epochs) X(scans_per_step) X(freeze_encoder) X(grad_clip)
+  X(adam_beta2) X(epochs) X(scans_per_step) X(freeze_encoder) X(grad_clip) X(near_range)
 
 std::string config_to_json(const NetConfig& c) {
   nlohmann::json j;

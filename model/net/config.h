@@ -27,6 +27,9 @@ struct NetConfig {
   int enc_heads = 4;
   int patch_size = 64;                  // attention patch length in serialized order
   float range_xy = 54.0f;               // points outside |x|,|y| <= range_xy are dropped
+  // Points closer than this to the sensor (BEV) are dropped: the ego vehicle's own roof and the
+  // no-return placeholders a nuScenes scan holds near the origin (the devkit's remove_close).
+  float near_range = 1.6f;
   float range_z_min = -4.0f, range_z_max = 4.0f;
   int num_seg_classes = 32;             // pretraining head: nuScenes lidarseg category indices
   int max_tokens = 768;                 // cap on point tokens P handed to the LM / PRL

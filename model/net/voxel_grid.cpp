@@ -38,7 +38,7 @@ void finish_level(VoxelLevel& lv, const std::unordered_map<uint64_t, int64_t>& i
 }  // namespace
 
 VoxelHierarchy build_voxel_hierarchy(const std::vector<LidarPoint>& points, float grid_size,
-                                     int num_levels, float range_xy, float z_min, float z_max) {
+                                     int num_levels, float range_xy, float z_min, float z_max, float near_range) {
   VoxelHierarchy h;
   VoxelLevel lv0;
   lv0.voxel_size = grid_size;
@@ -47,6 +47,7 @@ VoxelHierarchy build_voxel_hierarchy(const std::vector<LidarPoint>& points, floa
   for (size_t i = 0; i < points.size(); ++i) {
     const auto& p = points[i];
     if (!(std::fabs(p.x) <= range_xy && std::fabs(p.y) <= range_xy && p.z >= z_min && p.z <= z_max)) continue;
+    if (p.x * p.x + p.y * p.y < near_range * near_range) continue;
     int32_t gx = static_cast<int32_t>(std::floor((p.x + range_xy) / grid_size));
     int32_t gy = static_cast<int32_t>(std::floor((p.y + range_xy) / grid_size));
     int32_t gz = static_cast<int32_t>(std::floor((p.z - z_min) / grid_size));

@@ -28,8 +28,9 @@ struct VoxelHierarchy {
   std::vector<VoxelLevel> levels;    // level s has voxel size grid_size * 2^s
 };
 
-// Builds `num_levels` levels from points with |x|,|y| <= range_xy and z in [z_min, z_max].
+// Builds `num_levels` levels from points with |x|,|y| <= range_xy, z in [z_min, z_max] and a
+// horizontal distance from the sensor of at least `near_range`.
 VoxelHierarchy build_voxel_hierarchy(const std::vector<LidarPoint>& points, float grid_size,
-                                     int num_levels, float range_xy, float z_min, float z_max);
+                                     int num_levels, float range_xy, float z_min, float z_max, float near_range = 0.0f);
 
 }  // namespace model

@@ -131,3 +131,16 @@ TEST(Determinism, SameSeedSameOutputs) {
 }
 
 }  // namespace
+
+TEST(Shapes, PointsNearTheSensorAreDropped) {
+  std::vector<model::LidarPoint> pts{{0.3f, 0.2f, -0.5f, 10, 0},   // the ego roof
+                                     {0.0f, 0.0f, 0.0f, 0, 0},     // a no-return placeholder
+                                     {1.5f, -0.4f, -1.0f, 10, 0},  // 1.55 m: inside
+                                     {1.2f, 1.2f, -1.0f, 10, 0},   // 1.70 m: kept
+                                     {10.0f, 3.0f, 0.0f, 10, 0}};
+  auto h = model::build_voxel_hierarchy(pts, 0.4f, 1, 54.0f, -4.0f, 4.0f, 1.6f);
+  EXPECT_EQ(h.kept_points, (std::vector<int64_t>{3, 4}));
+  auto all = model::build_voxel_hierarchy(pts, 0.4f, 1, 54.0f, -4.0f, 4.0f);
+  EXPECT_EQ(all.kept_points.size(), pts.size());
+  EXPECT_FLOAT_EQ(model::default_config().near_range, 1.6f);
+}
