@@ -4,12 +4,15 @@
 
 #include <cerrno>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <stdexcept>
 
 namespace model {
 
 std::vector<std::string> read_lines(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path + ": is a folder, expected a file");
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
   std::vector<std::string> lines;

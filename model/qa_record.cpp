@@ -2,7 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <stdexcept>
+#include <unordered_map>
 
 #include "model/json_util.h"
 #include "model/output_file.h"
@@ -32,10 +34,18 @@ std::string get_string(const json& j, const char* field, const std::string& wher
   return it->get<std::string>();
 }
 
+// Metres from the sensor: a LiDAR scan spans a few hundred; past this a figure or the metrics
+// could not use the value.
+constexpr double kMaxCoordinate = 1e4;
+
 std::array<double, 2> get_xy(const json& j, const std::string& field, const std::string& where) {
   if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
     bad(where, field, "[x, y] numbers");
-  return {j[0].get<double>(), j[1].get<double>()};
+  const std::array<double, 2> xy{j[0].get<double>(), j[1].get<double>()};
+  for (double v : xy)
+    if (!std::isfinite(v) || std::fabs(v) > kMaxCoordinate)
+      bad(where, field, "[x, y] within +-" + std::to_string(int(kMaxCoordinate)) + " m, got " + j.dump());
+  return xy;
 }
 
 std::optional<QaObject> get_object(const json& j, const char* field, const std::string& where) {
@@ -94,13 +104,14 @@ QaRecord qa_from_json_line(const std::string& line, const std::string& where) {
   ordered j;
   try {
     j = ordered::parse(line);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(where + ": not valid JSON (" + e.what() + ")");
   }
   if (!j.is_object()) throw std::runtime_error(where + ": expected a JSON object");
   json plain = j;  // lookups below do not depend on order
   QaRecord r;
   r.id = get_string(plain, "id", where);
+  if (r.id.empty()) bad(where, "id", "a non-empty string");
   const std::string at = where + " (id " + r.id + ")";
   r.dataset = get_string(plain, "dataset", at);
   r.split = get_string(plain, "split", at);
@@ -111,6 +122,7 @@ QaRecord qa_from_json_line(const std::string& line, const std::string& where) {
   if (!t) bad(at, "task", "one of localization, object_identification, single_step, multi_step, maneuver (got '" + task + "')");
   r.task = *t;
   r.question = get_string(plain, "question", at);
+  if (r.question.find_first_not_of(" \t\r\n") == std::string::npos) bad(at, "question", "a non-empty question");
   r.answer = get_string(plain, "answer", at);
   r.target = get_object(plain, "target", at);
   r.reference = get_object(plain, "reference", at);
@@ -146,10 +158,15 @@ QaRecord qa_from_json_line(const std::string& line, const std::string& where) {
 
 std::vector<QaRecord> read_qa_jsonl(const std::string& path) {
   std::vector<QaRecord> out;
+  std::unordered_map<std::string, size_t> line_of;  // id -> line, so a repeated id is named with both
   auto lines = read_lines(path);
   for (size_t i = 0; i < lines.size(); ++i) {
     if (lines[i].find_first_not_of(" \t\r") == std::string::npos) continue;
-    out.push_back(qa_from_json_line(lines[i], path + ":" + std::to_string(i + 1)));
+    const std::string where = path + ":" + std::to_string(i + 1);
+    out.push_back(qa_from_json_line(lines[i], where));
+    const auto [it, fresh] = line_of.emplace(out.back().id, i + 1);
+    if (!fresh)
+      bad(where, "id", "a unique id, but '" + it->first + "' is already at line " + std::to_string(it->second));
   }
   return out;
 }

@@ -68,7 +68,7 @@ Recipe parse_recipe(const std::string& text, const std::string& where) {
   json j;
   try {
     j = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     throw std::runtime_error(where + ": not valid JSON: " + e.what());
   }
   if (!j.is_object()) throw std::runtime_error(where + ": a recipe is a JSON object");

@@ -23,6 +23,7 @@ int cmd_ask(int argc, char** argv) {
   // Check the words before loading any data, so a typo fails fast.
   auto tk = session.tokenizer().tokenize(question);
   if (!tk.unknown.empty()) throw model::UnknownWordsError(tk.unknown);
+  if (tk.ids.empty()) throw UsageError("the question is empty (no words, only spaces or punctuation)");
   const model::LoadOptions lo = dataset_options(a);
   auto ds = model::load_dataset(lo);
   const std::string token = a.required("sample");

@@ -12,6 +12,8 @@
 namespace model::io {
 
 std::string read_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw DataError(path + ": is a folder, expected a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path + ": cannot open file (" + std::strerror(errno) + ")");
   std::ostringstream os;

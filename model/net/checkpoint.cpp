@@ -15,23 +15,6 @@ namespace model::net {
 
 namespace {
 
-constexpr char kMagic[8] = {'S', 'L', 'L', 'M', 'C', 'K', 'P', 'T'};
-constexpr uint32_t kFormat = 1;
-
-uint64_t fnv1a(const char* data, size_t n) {
-  uint64_t h = 1469598103934665603ULL;
-  for (size_t i = 0; i < n; ++i) {
-    h ^= static_cast<unsigned char>(data[i]);
-    h *= 1099511628211ULL;
-  }
-  return h;
-}
-
-template <class T>
-void put(std::string& out, T v) {
-  out.append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-
 [[noreturn]] void refuse(const std::string& path, const std::string& why) {
   throw std::runtime_error(path + ": not a usable SpatialLiDAR-LM checkpoint: " + why);
 }
@@ -48,7 +31,7 @@ std::vector<std::pair<std::string, torch::Tensor>> module_tensors(torch::nn::Mod
 void save_checkpoint(const std::string& path, const Checkpoint& ck) {
   nlohmann::json h;
   h["kind"] = ck.kind;
-  h["format"] = kFormat;
+  h["format"] = kCheckpointFormat;
   h["variant"] = variant_name(ck.config.variant);
   h["config"] = nlohmann::json::parse(config_to_json(ck.config));
   h["vocabulary"] = ck.vocabulary;
@@ -60,16 +43,7 @@ void save_checkpoint(const std::string& path, const Checkpoint& ck) {
     table.push_back({{"name", name}, {"shape", t.sizes().vec()}});
     body.append(reinterpret_cast<const char*>(t.data_ptr<float>()), static_cast<size_t>(t.numel()) * sizeof(float));
   }
-  std::string header = h.dump();
-  std::string out(kMagic, 8);
-  put<uint32_t>(out, kFormat);
-  put<uint64_t>(out, header.size());
-  out += header;
-  put<uint64_t>(out, body.size());
-  out += body;
-  put<uint64_t>(out, ck.optimizer_blob.size());
-  out += ck.optimizer_blob;
-  put<uint64_t>(out, fnv1a(out.data(), out.size()));
+  const std::string out = pack_checkpoint(h.dump(), body, ck.optimizer_blob);
   write_output(path, out);
 }
 
@@ -79,60 +53,18 @@ Checkpoint read_checkpoint(const std::string& path) {
   std::stringstream ss;
   ss << f.rdbuf();
   const std::string data = ss.str();
-  if (data.size() < 8 + 4 + 8 || std::memcmp(data.data(), kMagic, 8) != 0)
-    refuse(path, "wrong magic bytes (expected 'SLLMCKPT'); is this a checkpoint of this program?");
-  size_t pos = 8;
-  auto take = [&](size_t n, const char* what) {
-    if (data.size() < pos + n) refuse(path, std::string("truncated inside ") + what + " (file has " + std::to_string(data.size()) + " bytes)");
-    size_t at = pos;
-    pos += n;
-    return at;
-  };
-  uint32_t fmt;
-  std::memcpy(&fmt, data.data() + take(4, "format"), 4);
-  if (fmt != kFormat) refuse(path, "format version " + std::to_string(fmt) + ", this build reads " + std::to_string(kFormat));
-  uint64_t hlen, blen, olen, sum;
-  std::memcpy(&hlen, data.data() + take(8, "header length"), 8);
-  size_t hat = take(hlen, "header");
-  std::memcpy(&blen, data.data() + take(8, "tensor length"), 8);
-  size_t bat = take(blen, "tensor data");
-  std::memcpy(&olen, data.data() + take(8, "optimizer length"), 8);
-  size_t oat = take(olen, "optimizer state");
-  size_t sum_at = take(8, "checksum");
-  std::memcpy(&sum, data.data() + sum_at, 8);
-  if (pos != data.size()) refuse(path, std::to_string(data.size() - pos) + " unexpected bytes after the checksum");
-  if (fnv1a(data.data(), sum_at) != sum) refuse(path, "checksum mismatch: the file is corrupt");
-  nlohmann::json h;
-  try {
-    h = nlohmann::json::parse(data.substr(hat, hlen));
-  } catch (const std::exception& e) {
-    refuse(path, std::string("header is not JSON: ") + e.what());
-  }
+  const CheckpointLayout layout = parse_checkpoint(data, path);
   Checkpoint ck;
-  try {
-    ck.kind = h.at("kind").get<std::string>();
-    ck.config = config_from_json(h.at("config").dump(), path);
-    ck.vocabulary = h.at("vocabulary").get<std::vector<std::string>>();
-    ck.state.step = h.at("state").at("step").get<int64_t>();
-    ck.state.total_steps = h.at("state").at("total_steps").get<int64_t>();
-    ck.state.last_loss = h.at("state").at("last_loss").get<double>();
-    size_t off = 0;
-    for (const auto& e : h.at("tensors")) {
-      auto shape = e.at("shape").get<std::vector<int64_t>>();
-      int64_t n = 1;
-      for (auto s : shape) n *= s;
-      const size_t bytes = static_cast<size_t>(n) * sizeof(float);
-      if (off + bytes > blen) refuse(path, "tensor '" + e.at("name").get<std::string>() + "' runs past the tensor data");
-      auto t = torch::empty(shape, torch::kFloat);
-      std::memcpy(t.data_ptr<float>(), data.data() + bat + off, bytes);
-      off += bytes;
-      ck.tensors.emplace_back(e.at("name").get<std::string>(), t);
-    }
-    if (off != blen) refuse(path, "tensor table does not cover the tensor data");
-  } catch (const nlohmann::json::exception& e) {
-    refuse(path, std::string("header field missing or of the wrong type: ") + e.what());
+  ck.kind = layout.kind;
+  ck.config = layout.config;
+  ck.vocabulary = layout.vocabulary;
+  ck.state = layout.state;
+  for (const TensorEntry& e : layout.tensors) {
+    auto t = torch::empty(e.shape, torch::kFloat);
+    if (e.count > 0) std::memcpy(t.data_ptr<float>(), layout.tensor_data.data() + e.offset * sizeof(float), e.count * sizeof(float));
+    ck.tensors.emplace_back(e.name, t);
   }
-  ck.optimizer_blob = data.substr(oat, olen);
+  ck.optimizer_blob = std::string(layout.optimizer);
   return ck;
 }
 

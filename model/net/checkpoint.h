@@ -8,15 +8,11 @@
 #include <string>
 #include <vector>
 
+#include "model/net/checkpoint_format.h"
 #include "model/net/config.h"
 #include "model/net/tokenizer.h"
 
 namespace model::net {
-
-struct TrainState {
-  int64_t step = 0, total_steps = 0;
-  double last_loss = 0;
-};
 
 struct Checkpoint {
   std::string kind = "model";                 // "model" | "encoder"

@@ -94,7 +94,15 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
   for (auto& [token, recs] : per_scan) {
     Scene& sc = *by_token[token];
     const bool had = !sc.points.empty();
-    if (!had) load_points(sc);
+    if (!had) {
+      try {
+        load_points(sc);
+      } catch (const DataError& e) {  // a damaged scan (a NaN point) skips its keyframe, as at load time
+        std::fprintf(stderr, "eval: %s -> keyframe skipped (%zu records)\n", e.what(), recs.size());
+        rep.skipped_no_scan += static_cast<int>(recs.size());
+        continue;
+      }
+    }
     const auto te = std::chrono::steady_clock::now();
     session.encode(sc);
     sum_e += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - te).count();

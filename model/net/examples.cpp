@@ -1,6 +1,7 @@
 // QA record -> token sequences and targets.
 #include "model/net/examples.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -8,7 +9,13 @@ namespace model {
 
 std::vector<int> prompt_ids(const std::string& question, const Tokenizer& tok) {
   std::vector<int> ids{tok.bos_id()};
-  for (int id : tok.encode(question)) ids.push_back(id);
+  const std::vector<int> words = tok.encode(question);
+  const bool has_word = std::any_of(words.begin(), words.end(), [&](int id) {
+    const std::string& w = tok.word(id);
+    return w != "," && w != "(" && w != ")" && w != "?" && w != ".";
+  });
+  if (!has_word) throw std::invalid_argument("the question is empty (no words, only spaces or punctuation)");
+  for (int id : words) ids.push_back(id);
   ids.push_back(tok.sep_id());
   return ids;
 }
@@ -19,7 +26,7 @@ QuestionExample make_example(const QaRecord& r, const Scene* scene, const Tokeni
   ex.task = r.task;
   try {
     ex.input = prompt_ids(r.question, tok);
-  } catch (const UnknownWordsError& e) {
+  } catch (const std::exception& e) {  // unknown words, or no words at all
     throw std::runtime_error("QA record " + r.id + ": field 'question': " + e.what());
   }
   ex.prompt_len = static_cast<int>(ex.input.size());

@@ -32,7 +32,8 @@ struct QuestionExample {
 // `scene` (may be null) supplies the target box by annotation token.
 QuestionExample make_example(const QaRecord& r, const Scene* scene, const Tokenizer& tok, Variant variant);
 
-// Ids of "<bos> question <sep>" for inference; throws UnknownWordsError.
+// Ids of "<bos> question <sep>" for inference; throws UnknownWordsError, or
+// std::invalid_argument for a question without words.
 std::vector<int> prompt_ids(const std::string& question, const Tokenizer& tok);
 
 // P+ membership: p inside the box enlarged by `margin` along each horizontal axis, or within

@@ -97,7 +97,7 @@ JournalEntry entry_from_payload(const std::string& payload, const std::string& w
   ordered j;
   try {
     j = ordered::parse(payload);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {
     throw JournalError(where + ": not valid JSON although its checksum holds (" + e.what() + ")");
   }
   if (!j.is_object()) throw JournalError(where + ": expected a JSON object");

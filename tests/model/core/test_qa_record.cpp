@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -86,5 +89,57 @@ TEST(QaRecord, FileRoundTripIsAtomicAndNamesTheLine) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("qa.jsonl:3"), std::string::npos) << e.what();
   }
+  std::filesystem::remove_all(dir);
+}
+
+namespace {
+
+std::string qa_refusal(const std::string& line) {
+  try {
+    model::qa_from_json_line(line, "qa.jsonl:4");
+  } catch (const std::runtime_error& e) {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to) {
+  const size_t at = s.find(from);
+  if (at != std::string::npos) s.replace(at, from.size(), to);
+  return s;
+}
+
+}  // namespace
+
+TEST(QaRecord, NumbersOutOfRangeAndEmptyQuestionsAreRefusedWithFileAndLine) {
+  const std::string line = model::to_json_line(single_step_record());
+  for (const auto& [from, to, field] : std::vector<std::array<std::string, 3>>{
+           {"18.5]", "1e999]", "qa.jsonl:4"},              // nlohmann's overflow error, given a line
+           {"18.5]", "1e300]", "field 'target.xy'"},       // finite but no scan is that large
+           {"18.5]", "\"18.5\"]", "field 'target.xy'"},    // a string where a number belongs
+           {"What is in front of the car at (3.25, 10.50)?", " \\t ", "field 'question'"},
+           {"What is in front of the car at (3.25, 10.50)?", "", "field 'question'"},
+           {"\"tok/single_step/0\"", "\"\"", "field 'id'"}}) {
+    const std::string msg = qa_refusal(replaced(line, from, to));
+    EXPECT_EQ(msg.rfind("qa.jsonl:4", 0), 0u) << to << ": " << msg;
+    EXPECT_NE(msg.find(field), std::string::npos) << to << ": " << msg;
+  }
+}
+
+TEST(QaRecord, ADuplicateIdIsRefusedNamingBothLines) {
+  auto dir = std::filesystem::temp_directory_path() / ("sl_qa_dup_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto path = (dir / "qa.jsonl").string();
+  const std::string line = model::to_json_line(single_step_record());
+  std::ofstream(path) << line << "\n\n" << replaced(line, "single_step/0", "single_step/1") << "\n" << line << "\n";
+  try {
+    model::read_qa_jsonl(path);
+    ADD_FAILURE() << "duplicate id accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("qa.jsonl:4: field 'id'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("already at line 1"), std::string::npos) << e.what();
+  }
+  std::filesystem::create_directories(dir / "folder.jsonl");
+  EXPECT_THROW(model::read_qa_jsonl((dir / "folder.jsonl").string()), std::runtime_error);
   std::filesystem::remove_all(dir);
 }

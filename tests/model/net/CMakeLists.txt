@@ -1,6 +1,8 @@
 # Network tests (label "net"). The tiny-training test is the slow one (~1-2 min on 2 cores).
 find_package(Torch REQUIRED)
-sl_add_test(NAME net_tokenizer_tests SOURCES test_tokenizer.cpp LIBS sl_net LABELS net)
+# Torch-free parts: the tokenizer and the checkpoint header / config checks.
+sl_add_test(NAME net_tokenizer_tests SOURCES test_tokenizer.cpp test_checkpoint_format.cpp
+            LIBS sl_net nlohmann_json::nlohmann_json LABELS net)
 sl_add_test(NAME net_unit_tests SOURCES test_shapes.cpp test_prl.cpp test_checkpoint.cpp
             LIBS sl_net ${TORCH_LIBRARIES} LABELS net)
 sl_add_test(NAME net_train_tests SOURCES test_train_tiny.cpp LIBS sl_net ${TORCH_LIBRARIES} LABELS net)

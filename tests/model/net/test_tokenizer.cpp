@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cctype>
 
+#include "model/net/examples.h"
 #include "model/net/serialization.h"
 #include "model/net/tokenizer.h"
 
@@ -54,6 +55,14 @@ TEST(Tokenizer, ReportsUnknownWordsByName) {
   }
   EXPECT_FALSE(tok.tokenize("What object is at (60.00, 0.00)?").unknown.empty());  // outside +-54 m
   EXPECT_FALSE(tok.tokenize("<bos> car").unknown.empty());                           // specials are not words
+}
+
+TEST(Tokenizer, AQuestionWithoutWordsIsRefused) {
+  model::Tokenizer tok;
+  for (const char* q : {"", "   ", "\t\n", " ? . , ( ) "})
+    EXPECT_THROW(model::prompt_ids(q, tok), std::invalid_argument) << "'" << q << "'";
+  const std::string q = "Where is the closest pedestrian to the ego vehicle?";
+  EXPECT_EQ(model::prompt_ids(q, tok).size(), 2u + tok.tokenize(q).ids.size());
 }
 
 TEST(Serialization, CurvesAreBijectiveAndLocal) {
