@@ -52,10 +52,35 @@ std::string find_version(const fs::path& root, const std::string& wanted) {
 template <class Row>
 void parse_file(const fs::path& p, void (*parser)(std::istream&, const std::string&, const std::function<void(Row&&)>&),
                 const std::function<void(Row&&)>& sink) {
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) throw DataError(p.string() + ": is a folder, expected a JSON table");
   std::ifstream in(p, std::ios::binary);
   if (!in) throw DataError(p.string() + ": cannot open table");
   parser(in, p.string(), sink);
 }
+
+std::string duplicate_problem(const std::string& path, const RowBase& r) {
+  return path + ": record #" + std::to_string(r.index) + " (token " + r.token +
+         "): field 'token': duplicate token, the row is ignored (the first row with it is kept)";
+}
+
+// The tokens seen so far in one table. A repeated token is a problem, and the row repeating
+// it is ignored: the first row is the one every reader of the table keeps. Hashes, not
+// strings, so that trainval's million annotation tokens cost a few MB.
+class TokenSet {
+ public:
+  TokenSet(std::string path, std::vector<std::string>& problems) : path_(std::move(path)), problems_(problems) {}
+  bool first(const RowBase& r) {
+    if (seen_.insert(std::hash<std::string>{}(r.token)).second) return true;
+    problems_.push_back(duplicate_problem(path_, r));
+    return false;
+  }
+
+ private:
+  std::string path_;
+  std::vector<std::string>& problems_;
+  std::unordered_set<size_t> seen_;
+};
 
 struct Calib {
   std::string sensor_token;
@@ -121,14 +146,17 @@ Dataset load_nuscenes(const LoadOptions& options) {
 
   // sensor, calibrated_sensor: small; kept whole.
   std::unordered_map<std::string, std::string> channel;  // sensor token -> channel ("" when bad)
+  TokenSet sensors(table("sensor").string(), problems);
   parse_file<SensorRow>(table("sensor"), parse_sensor_table, [&](SensorRow&& r) {
+    if (!sensors.first(r)) return;
     if (!r.error.empty()) problems.push_back(r.error);
     channel[r.token] = r.channel;
   });
   std::unordered_map<std::string, Calib> calib;
+  TokenSet calibs(table("calibrated_sensor").string(), problems);
   parse_file<CalibratedSensorRow>(table("calibrated_sensor"), parse_calibrated_sensor_table,
                                   [&](CalibratedSensorRow&& r) {
-                                    calib[r.token] = Calib{r.sensor_token, r.pose, r.error};
+                                    if (calibs.first(r)) calib[r.token] = Calib{r.sensor_token, r.pose, r.error};
                                   });
   const std::string cs_path = table("calibrated_sensor").string();
 
@@ -136,9 +164,11 @@ Dataset load_nuscenes(const LoadOptions& options) {
   std::unordered_map<std::string, LidarFrame> lidar;  // sample token -> frame
   std::map<std::string, std::vector<std::string>> sd_problems;  // sample token -> lines (ordered output)
   const std::string sd_path = table("sample_data").string();
+  TokenSet keyframe_rows(sd_path, problems);  // sweeps are not read, so their tokens are not checked
   parse_file<SampleDataRow>(table("sample_data"), parse_sample_data_table, [&](SampleDataRow&& r) {
     // Sweeps are not read; a row whose is_key_frame itself is bad is reported.
     if (!r.is_key_frame && r.error.find("field 'is_key_frame'") == std::string::npos) return;
+    if (!keyframe_rows.first(r)) return;
     auto c = calib.find(r.calibrated_sensor_token);
     std::string error = r.error;
     bool is_lidar = false;
@@ -182,18 +212,25 @@ Dataset load_nuscenes(const LoadOptions& options) {
   parse_file<EgoPoseRow>(table("ego_pose"), parse_ego_pose_table, [&](EgoPoseRow&& r) {
     auto it = ego.find(r.token);
     if (it == ego.end()) return;
+    if (!ego_seen.insert(it->first).second) {  // only the poses in use are checked (trainval has millions)
+      problems.push_back(duplicate_problem(table("ego_pose").string(), r));
+      return;
+    }
     it->second = std::move(r);
-    ego_seen.insert(it->first);
   });
-  const std::string ego_path = table("ego_pose").string();
 
   // log, scene
   std::unordered_set<std::string> logs;
-  parse_file<LogRow>(table("log"), parse_log_table, [&](LogRow&& r) { logs.insert(r.token); });
+  TokenSet log_rows(table("log").string(), problems);
+  parse_file<LogRow>(table("log"), parse_log_table, [&](LogRow&& r) {
+    if (log_rows.first(r)) logs.insert(r.token);
+  });
   struct SceneInfo { std::string name, error; };
   std::unordered_map<std::string, SceneInfo> scenes;
   const std::string scene_path = table("scene").string();
+  TokenSet scene_rows(scene_path, problems);
   parse_file<SceneRow>(table("scene"), parse_scene_table, [&](SceneRow&& r) {
+    if (!scene_rows.first(r)) return;
     if (r.error.empty() && !logs.count(r.log_token))
       problems.push_back(scene_path + ": record " + r.token + ": field 'log_token': dangling token " + r.log_token +
                          " (not in log.json)");
@@ -212,7 +249,9 @@ Dataset load_nuscenes(const LoadOptions& options) {
   std::unordered_map<std::string, size_t> sample_index;
   const std::string sample_path = table("sample").string();
   const std::string dataset_name = ds.version == "v1.0-sim" ? "sim" : "nuscenes";
+  TokenSet sample_rows(sample_path, problems);
   parse_file<SampleRow>(table("sample"), parse_sample_table, [&](SampleRow&& r) {
+    if (!sample_rows.first(r)) return;
     PendingSample p;
     p.error = r.error;
     Scene& sc = p.scene;
@@ -273,14 +312,18 @@ Dataset load_nuscenes(const LoadOptions& options) {
   // category, instance -> class of each instance.
   std::unordered_map<std::string, std::string> category;  // token -> name
   std::unordered_map<std::string, std::string> category_error;
+  TokenSet category_rows(table("category").string(), problems);
   parse_file<CategoryRow>(table("category"), parse_category_table, [&](CategoryRow&& r) {
+    if (!category_rows.first(r)) return;
     if (!r.error.empty()) category_error[r.token] = r.error;
     category[r.token] = r.name;
   });
   struct InstanceInfo { std::string category, error; };
   std::unordered_map<std::string, InstanceInfo> instances;
   const std::string inst_path = table("instance").string();
+  TokenSet instance_rows(inst_path, problems);
   parse_file<InstanceRow>(table("instance"), parse_instance_table, [&](InstanceRow&& r) {
+    if (!instance_rows.first(r)) return;
     InstanceInfo info{{}, r.error};
     if (info.error.empty()) {
       auto c = category.find(r.category_token);
@@ -297,7 +340,9 @@ Dataset load_nuscenes(const LoadOptions& options) {
 
   // sample_annotation -> boxes of their keyframe.
   const std::string ann_path = table("sample_annotation").string();
+  TokenSet annotation_rows(ann_path, problems);
   parse_file<AnnotationRow>(table("sample_annotation"), parse_sample_annotation_table, [&](AnnotationRow&& a) {
+    if (!annotation_rows.first(a)) return;
     auto sit = sample_index.find(a.sample_token);
     if (a.error.empty() && sit == sample_index.end()) {
       problems.push_back(ann_path + ": record " + a.token + ": field 'sample_token': dangling token " + a.sample_token +
@@ -340,7 +385,9 @@ Dataset load_nuscenes(const LoadOptions& options) {
     for (size_t i = 0; i < pending.size(); ++i)
       if (pending[i].error.empty()) by_sd[pending[i].sample_data_token] = i;
     const std::string seg_path = table("lidarseg").string();
+    TokenSet seg_rows(seg_path, problems);
     parse_file<LidarsegRow>(table("lidarseg"), parse_lidarseg_table, [&](LidarsegRow&& r) {
+      if (!seg_rows.first(r)) return;
       if (!r.error.empty()) {
         problems.push_back(r.error);
         return;

@@ -30,6 +30,12 @@ bool same_file(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+std::string AnnotationStore::journal_path_for(const std::string& qa_path) {
+  std::error_code ec;
+  const fs::path real = fs::weakly_canonical(qa_path, ec);
+  return (ec ? qa_path : real.string()) + ".journal";
+}
+
 AnnotationStore::AnnotationStore(const std::string& qa_path) : qa_path_(qa_path) {
   // The records and the hash come from the same bytes, so the journal is tied to what we parsed.
   const std::string bytes = read_bytes(qa_path);

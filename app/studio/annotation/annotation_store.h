@@ -30,7 +30,9 @@ class AnnotationStore {
   // std::runtime_error for an unreadable QA file.
   explicit AnnotationStore(const std::string& qa_path);
 
-  static std::string journal_path_for(const std::string& qa_path) { return qa_path + ".journal"; }
+  // Beside the QA file's canonical path (links resolved), so that every name of one QA file
+  // shares one journal and its lock.
+  static std::string journal_path_for(const std::string& qa_path);
 
   const std::string& qa_path() const { return qa_path_; }
   const std::string& journal_path() const { return journal_.path(); }

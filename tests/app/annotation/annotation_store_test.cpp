@@ -240,6 +240,20 @@ TEST_F(StoreTest, SecondStoreOnTheSameFileIsRefusedWhileTheFirstIsOpen) {
   EXPECT_THROW(AnnotationStore{qa}, JournalError);
 }
 
+TEST_F(StoreTest, ASymlinkAliasSharesTheJournalAndItsLock) {
+  const std::string alias = dir.file("alias.jsonl");
+  std::filesystem::create_directories(dir.file("sub"));
+  const std::string dotted = dir.file("sub") + "/../qa.jsonl";
+  std::filesystem::create_symlink(qa, alias);
+  AnnotationStore s(qa);
+  s.set_label(loc, LabelStatus::wrong, "");
+  EXPECT_EQ(AnnotationStore::journal_path_for(alias), s.journal_path());
+  EXPECT_EQ(AnnotationStore::journal_path_for(dotted), s.journal_path());
+  EXPECT_THROW(AnnotationStore{alias}, JournalError);
+  EXPECT_THROW(AnnotationStore{dotted}, JournalError);
+  EXPECT_FALSE(std::filesystem::exists(alias + ".journal"));
+}
+
 TEST_F(StoreTest, DuplicateIdsAreRefused) {
   std::string dup = dir.file("dup.jsonl");
   std::string line = qa_bytes.substr(0, qa_bytes.find('\n') + 1);

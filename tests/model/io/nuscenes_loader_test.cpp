@@ -382,6 +382,52 @@ TEST_F(NuScenesTest, DanglingAnnotationSampleIsReportedNotSkipped) {
   EXPECT_EQ(count_problems(ds, {"sample_annotation.json", "'sample_token'", "dangling", "nowhere"}), 1);
 }
 
+// A repeated token in any table is a problem naming the table and the row; the first row is
+// kept, so a later duplicate cannot change a keyframe, its pose or its boxes.
+TEST_F(NuScenesTest, DuplicateTokensAreProblemsAndTheFirstRowWins) {
+  const model::Dataset clean = [&] {
+    write();
+    return load(dir.path());
+  }();
+  ASSERT_EQ(clean.keyframes.size(), 4u);
+  fix.sample.push_back(fix.sample[0]);
+  json pose = fix.ego_pose[0];
+  pose["translation"] = {500.0, 500.0, 0.0};
+  fix.ego_pose.push_back(pose);
+  json scene = fix.scene[0];
+  scene["name"] = "renamed";
+  fix.scene.push_back(scene);
+  json ann = fix.sample_annotation[0];
+  ann["translation"] = {900.0, 900.0, 0.0};
+  fix.sample_annotation.push_back(ann);
+  fix.instance.push_back(fix.instance[0]);
+  fix.category.push_back(fix.category[0]);
+  fix.log.push_back(fix.log[0]);
+  fix.sensor.push_back(fix.sensor[0]);
+  fix.calibrated_sensor.push_back(fix.calibrated_sensor[0]);
+  write();
+  model::Dataset ds = load(dir.path());
+  for (const char* table : {"/sample.json", "/ego_pose.json", "/scene.json", "/sample_annotation.json",
+                            "/instance.json", "/category.json", "/log.json", "/sensor.json", "/calibrated_sensor.json"})
+    EXPECT_EQ(count_problems(ds, {table, "duplicate token", "record #"}), 1) << table << "\n" << dump_problems(ds);
+  ASSERT_EQ(ds.keyframes.size(), clean.keyframes.size());
+  for (size_t i = 0; i < ds.keyframes.size(); ++i) {
+    EXPECT_EQ(ds.keyframes[i].scene_name, clean.keyframes[i].scene_name);
+    ASSERT_EQ(ds.keyframes[i].boxes.size(), clean.keyframes[i].boxes.size());
+    for (size_t b = 0; b < ds.keyframes[i].boxes.size(); ++b) {
+      EXPECT_EQ(ds.keyframes[i].boxes[b].x, clean.keyframes[i].boxes[b].x);
+      EXPECT_EQ(ds.keyframes[i].boxes[b].y, clean.keyframes[i].boxes[b].y);
+    }
+  }
+}
+
+TEST_F(NuScenesTest, ATableThatIsAFolderIsFatalAndNamed) {
+  write();
+  fs::remove(dir.path() / "v1.0-mini" / "scene.json");
+  fs::create_directories(dir.path() / "v1.0-mini" / "scene.json");
+  expect_error(dir.path(), {"scene.json", "is a folder"});
+}
+
 TEST_F(NuScenesTest, LidarsegLabels) {
   write();
   json seg = json::array({{{"token", "seg1"}, {"sample_data_token", "sd_s0k0"}, {"filename", "lidarseg/v1.0-mini/seg1.bin"}}});
