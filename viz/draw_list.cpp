@@ -48,30 +48,71 @@ float nice_step(float span, float n) {
   return 10 * p;
 }
 
+// Screen coordinates farther than this from the origin lie beyond any framebuffer. Geometry is
+// clipped to it before ImGui sees it: ImGui converts clip coordinates to int, and a dash or
+// tessellation loop grows with the length it is given.
+constexpr float kFar = 1e5f;
+constexpr int kMaxDashes = 4096;  // per segment; longer dashes beyond that
+
+bool finite(ImVec2 p) { return std::isfinite(p.x) && std::isfinite(p.y); }
+bool near(ImVec2 p) { return finite(p) && std::fabs(p.x) <= kFar && std::fabs(p.y) <= kFar; }
+
+// Clips a-b to the square |x|, |y| <= kFar (Liang-Barsky, in double so that huge finite
+// coordinates do not overflow); false when nothing of it is left or it is not finite.
+bool clip_segment(ImVec2& a, ImVec2& b) {
+  if (!finite(a) || !finite(b)) return false;
+  const double ax = a.x, ay = a.y, dx = double(b.x) - ax, dy = double(b.y) - ay;
+  double t0 = 0, t1 = 1;
+  auto edge = [&](double p, double q) {  // keep t with p * t <= q
+    if (p == 0) return q >= 0;
+    const double r = q / p;
+    if (p < 0) t0 = std::max(t0, r);
+    else t1 = std::min(t1, r);
+    return t0 <= t1;
+  };
+  if (!edge(-dx, ax + kFar) || !edge(dx, kFar - ax) || !edge(-dy, ay + kFar) || !edge(dy, kFar - ay)) return false;
+  a = ImVec2(float(ax + t0 * dx), float(ay + t0 * dy));
+  b = ImVec2(float(ax + t1 * dx), float(ay + t1 * dy));
+  return true;
+}
+
+void line(ImDrawList& dl, ImVec2 a, ImVec2 b, ImU32 c, float th) {
+  if (clip_segment(a, b)) dl.AddLine(a, b, c, th);
+}
+
 void dashed_line(ImDrawList& dl, ImVec2 a, ImVec2 b, ImU32 c, float th, float dash) {
+  if (!clip_segment(a, b)) return;
   const float dx = b.x - a.x, dy = b.y - a.y;
   const float len = std::sqrt(dx * dx + dy * dy);
   if (len < 1e-3f) return;
+  dash = std::max(dash, len / (2.0f * kMaxDashes));
   const float ux = dx / len, uy = dy / len;
-  for (float s = 0; s < len; s += 2 * dash) {
-    const float e = std::min(len, s + dash);
+  const int n = int(std::ceil(len / (2 * dash)));
+  for (int k = 0; k < n; ++k) {
+    const float s = 2 * dash * k, e = std::min(len, s + dash);
     dl.AddLine(ImVec2(a.x + ux * s, a.y + uy * s), ImVec2(a.x + ux * e, a.y + uy * e), c, th);
   }
 }
 
 void polyline(ImDrawList& dl, const std::vector<ImVec2>& pts, bool closed, ImU32 c, float th, bool dashed) {
   if (pts.size() < 2) return;
-  if (!dashed) {
+  const bool all_near = std::all_of(pts.begin(), pts.end(), near);
+  if (!dashed && all_near) {
     dl.AddPolyline(pts.data(), int(pts.size()), c, closed ? ImDrawFlags_Closed : ImDrawFlags_None, th);
     return;
   }
   const size_t n = closed ? pts.size() : pts.size() - 1;
-  for (size_t i = 0; i < n; ++i) dashed_line(dl, pts[i], pts[(i + 1) % pts.size()], c, th, std::max(4.0f, th * 3));
+  for (size_t i = 0; i < n; ++i) {
+    const ImVec2 a = pts[i], b = pts[(i + 1) % pts.size()];
+    if (dashed) dashed_line(dl, a, b, c, th, std::max(4.0f, th * 3));
+    else line(dl, a, b, c, th);
+  }
 }
 
 // Text at `pos` placed by `anchor`, optionally over a translucent box. Returns its rect.
 ImVec4 text_at(ImDrawList& dl, const FontSet& fonts, float px, ImVec2 pos, Anchor anchor, const std::string& s,
                Rgba c, bool background, float wrap = 0) {
+  if (!near(pos) || !(px > 0 && px < 1000)) return ImVec4(0, 0, 0, 0);  // off any framebuffer: nothing drawn
   ImFont* f = fonts.font(px);
   const ImVec2 sz = f->CalcTextSizeA(px, FLT_MAX, wrap, s.c_str(), s.c_str() + s.size());
   float fx = 0, fy = 0;
@@ -98,6 +139,7 @@ ImVec4 text_at(ImDrawList& dl, const FontSet& fonts, float px, ImVec2 pos, Ancho
 
 void marker_shape(ImDrawList& dl, ImVec2 c, MarkerShape shape, float size, float yaw, ImU32 fill, ImU32 edge,
                   float edge_px) {
+  if (!near(c) || !(size > 0 && size < 1e4f) || !std::isfinite(yaw)) return;
   const float r = size * 0.5f;
   // Screen y is down: a world angle yaw points to (cos, -sin).
   const float ca = std::cos(yaw), sa = -std::sin(yaw);
@@ -165,6 +207,10 @@ void marker_shape(ImDrawList& dl, ImVec2 c, MarkerShape shape, float size, float
 }
 
 void arrow(ImDrawList& dl, ImVec2 a, ImVec2 b, ImU32 c, float th, float head) {
+  if (!near(a) || !near(b)) {  // a tip off the framebuffer: the visible part of the shaft only
+    line(dl, a, b, c, th);
+    return;
+  }
   const float dx = b.x - a.x, dy = b.y - a.y;
   const float len = std::sqrt(dx * dx + dy * dy);
   if (len < 1) return;
@@ -230,17 +276,29 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
   const float x_lo = L.view.center[0] - L.view.half_w, x_hi = L.view.center[0] + L.view.half_w;
   const float y_lo = L.view.center[1] - L.view.half_h, y_hi = L.view.center[1] + L.view.half_h;
   const float step = nice_step(std::min(x_hi - x_lo, y_hi - y_lo), 6);
-  if (p.axes) {
+  // Grid lines by integer index, at most kMaxTicks per axis: a float loop stalls once x + step
+  // rounds back to x, and a non-finite view has no ticks at all.
+  constexpr double kMaxTicks = 200;
+  auto tick_range = [&](float lo, float hi, long& k0, long& k1) {
+    const double a = std::ceil(double(lo) / step), b = std::floor((double(hi) + 1e-4) / step);
+    if (!std::isfinite(a) || !std::isfinite(b) || b - a > kMaxTicks) return false;
+    k0 = long(a), k1 = long(b);
+    return true;
+  };
+  long kx0 = 0, kx1 = -1, ky0 = 0, ky1 = -1;
+  if (p.axes && step > 0 && std::isfinite(step) && tick_range(x_lo, x_hi, kx0, kx1) && tick_range(y_lo, y_hi, ky0, ky1)) {
     const std::string xlab = "x (m)";
     const float xlab_w = fonts.text_width(xlab, tp.small);
-    for (float x = std::ceil(x_lo / step) * step; x <= x_hi + 1e-4f; x += step) {
+    for (long k = kx0; k <= kx1; ++k) {
+      const float x = float(k * double(step));
       const float sx = std::round(px({x, 0})[0]) + 0.5f;
       U.AddLine(ImVec2(sx, pa.y), ImVec2(sx, pb.y), col(kGrid), 1);
       O.AddLine(ImVec2(sx, pb.y), ImVec2(sx, pb.y + m * 0.35f), col(kMuted), 1);
       if (sx > pb.x - xlab_w - tp.small * 2.2f) continue;  // room for "x (m)"
       text_at(O, fonts, tp.small, ImVec2(sx, pb.y + m * 0.35f), Anchor::top, fmt_tick(x, step), kMuted, false);
     }
-    for (float y = std::ceil(y_lo / step) * step; y <= y_hi + 1e-4f; y += step) {
+    for (long k = ky0; k <= ky1; ++k) {
+      const float y = float(k * double(step));
       const float sy = std::round(px({0, y})[1]) + 0.5f;
       U.AddLine(ImVec2(pa.x, sy), ImVec2(pb.x, sy), col(kGrid), 1);
       O.AddLine(ImVec2(pa.x - m * 0.35f, sy), ImVec2(pa.x, sy), col(kMuted), 1);
@@ -258,6 +316,7 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
     ImDrawList& dl = c.under_points ? U : O;
     const ImVec2 cc = px(c.c);
     const float r = c.r * L.px_per_m;
+    if (!near(cc) || !(r >= 0 && r < kFar)) continue;
     if (c.fill.a > 0) dl.AddCircleFilled(cc, r, col(c.fill), 0);
     if (c.dashed) {
       const int n = std::clamp(int(r * 0.5f), 24, 256);
@@ -282,13 +341,13 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
     auto corner = [&](float u, float v) { return px({b.c[0] + ca * u - sa * v, b.c[1] + sa * u + ca * v}); };
     std::vector<ImVec2> q = {corner(hl, hw), corner(-hl, hw), corner(-hl, -hw), corner(hl, -hw)};
     // Tiny boxes (pedestrians at 54 m) stay visible: at least a few pixels wide.
-    if (b.fill.a > 0) O.AddConvexPolyFilled(q.data(), 4, col(b.fill));
+    if (b.fill.a > 0 && std::all_of(q.begin(), q.end(), near)) O.AddConvexPolyFilled(q.data(), 4, col(b.fill));
     if (b.halo) polyline(O, q, true, col(kHalo), b.line_px + 2, false);
     polyline(O, q, true, col(b.edge), b.line_px, b.dashed);
     if (b.heading_tick) {
       const ImVec2 c0 = px(b.c), c1 = corner(hl, 0);
-      if (b.halo) O.AddLine(c0, c1, col(kHalo), b.line_px + 2);
-      O.AddLine(c0, c1, col(b.edge), b.line_px);
+      if (b.halo) line(O, c0, c1, col(kHalo), b.line_px + 2);
+      line(O, c0, c1, col(b.edge), b.line_px);
     }
   }
   // Labels after every box, so no box is drawn over another's label.
@@ -330,9 +389,8 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
     const ImVec2 c = add(px(t.xy), iv(t.offset_px));
     text_at(O, fonts, tp.of(t.size), c, t.anchor, t.text, t.color, t.background);
   }
-  if (p.scale_bar) {
-    const float len_m = nice_step(2 * L.view.half_w, 5);
-    const float len_px = len_m * L.px_per_m;
+  const float len_m = nice_step(2 * L.view.half_w, 5), len_px = len_m * L.px_per_m;
+  if (p.scale_bar && std::isfinite(len_px) && len_px > 0 && len_px < L.plot.w) {
     const ImVec2 a(pa.x + m * 1.5f, pb.y - m * 1.5f);
     char buf[32];
     std::snprintf(buf, sizeof buf, len_m >= 1 ? "%.0f m" : "%.1f m", len_m);
@@ -402,8 +460,10 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
     O.AddRect(ImVec2(sx - 0.5f, y - 0.5f), ImVec2(sx + bw + 0.5f, y + h + 0.5f), col(kMuted), 0, 0, 1);
     const float lo = cb.scale.lo, hi = cb.scale.hi;
     const float tstep = nice_step(std::fabs(hi - lo), 4);
-    if (hi > lo && tstep > 0) {
-      for (float v = std::ceil(lo / tstep - 1e-4f) * tstep; v <= hi + tstep * 1e-3f; v += tstep) {
+    const double k0 = std::ceil(double(lo) / tstep - 1e-4), k1 = std::floor(double(hi) / tstep + 1e-3);
+    if (hi > lo && tstep > 0 && std::isfinite(k0) && std::isfinite(k1) && k1 - k0 <= 50) {
+      for (long k = long(k0); k <= long(k1); ++k) {
+        const float v = float(k * double(tstep));
         const float ty2 = y + h * (1 - (v - lo) / (hi - lo));
         O.AddLine(ImVec2(sx + bw, ty2), ImVec2(sx + bw + 4, ty2), col(kMuted), 1);
         text_at(O, fonts, tp.small, ImVec2(sx + bw + 6, ty2), Anchor::left, fmt_tick(v, tstep), kInk, false);

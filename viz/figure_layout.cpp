@@ -78,10 +78,16 @@ PanelLayout layout_panel(const Panel& p, const PixelRect& rect, const FontSet& f
   L.plot = {std::round(x0), std::round(y0), std::max(1.0f, std::round(x1 - x0)), std::max(1.0f, std::round(y1 - y0))};
   L.side = {L.plot.x + L.plot.w + m, L.plot.y, std::max(0.0f, sw - m), L.plot.h};
 
-  // Equal metres per pixel; widen the view along the axis with room to spare.
-  const float hw = std::max(1e-3f, p.view.half_w), hh = std::max(1e-3f, p.view.half_h);
+  // Equal metres per pixel; widen the view along the axis with room to spare. A view that is
+  // not finite, or wider than any scan, is clipped to what a figure can show.
+  auto sane = [](float v, float lo, float fallback) {
+    const float max_half = 1e4f;  // metres; no scan is wider
+    return std::isfinite(v) ? std::clamp(v, lo, max_half) : fallback;
+  };
+  const float hw = sane(p.view.half_w, 1e-3f, 54.0f), hh = sane(p.view.half_h, 1e-3f, 54.0f);
   L.px_per_m = std::min(L.plot.w / (2 * hw), L.plot.h / (2 * hh));
   L.view = p.view;
+  for (float& c : L.view.center) c = sane(c, -1e4f, 0.0f);
   L.view.half_w = L.plot.w / (2 * L.px_per_m);
   L.view.half_h = L.plot.h / (2 * L.px_per_m);
   return L;

@@ -1,5 +1,7 @@
 #include "app/cli/args.h"
 
+#include <cerrno>
+#include <cmath>
 #include <cstdlib>
 
 namespace app {
@@ -54,9 +56,11 @@ long Args::get_int(const std::string& flag, long fallback) const {
   auto it = values_.find(flag);
   if (it == values_.end()) return fallback;
   char* end = nullptr;
+  errno = 0;
   long v = std::strtol(it->second.c_str(), &end, 10);
   if (it->second.empty() || *end != '\0')
     throw UsageError("--" + flag + " expects an integer, got '" + it->second + "'");
+  if (errno == ERANGE) throw UsageError("--" + flag + " " + it->second + " is out of range");
   return v;
 }
 
@@ -67,6 +71,8 @@ double Args::get_double(const std::string& flag, double fallback) const {
   double v = std::strtod(it->second.c_str(), &end);
   if (it->second.empty() || *end != '\0')
     throw UsageError("--" + flag + " expects a number, got '" + it->second + "'");
+  // No flag means infinity or NaN; 1e999 parses to infinity.
+  if (!std::isfinite(v)) throw UsageError("--" + flag + " expects a finite number, got '" + it->second + "'");
   return v;
 }
 

@@ -132,7 +132,11 @@ int cmd_render(int argc, char** argv) {
     if (c != "height" && c != "intensity") throw UsageError("--coloring must be height or intensity");
     opt.coloring = c == "height" ? viz::PointColoring::height : viz::PointColoring::intensity;
   }
-  if (args.has("extent")) opt.extent_m = float(args.get_double("extent", 0));
+  if (args.has("extent")) {
+    const double e = args.get_double("extent", 0);
+    if (e < 0 || e > 500) throw UsageError("--extent must be 0 (default) to 500 metres, as in a recipe");
+    opt.extent_m = float(e);
+  }
   if (args.has("title")) recipe.title_template = args.required("title");
   const int jobs_n = int(std::clamp(args.get_int("jobs", 1), 1L, 64L));
 
