@@ -21,3 +21,24 @@ foreach(target fuzz_scan_bin fuzz_nuscenes_table fuzz_kitti_text fuzz_pcd_boxes)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   sl_warnings(${target})
 endforeach()
+
+
+# Readers beyond the loaders, from their own sources (as sl_io_fuzz): QA records, checkpoint
+# header + config (the torch-free part of sl_net), the tokenizer, annotation journal lines.
+# Recipes link sl_viz, which they read names from.
+set(m ${PROJECT_SOURCE_DIR}/model)
+set(a ${PROJECT_SOURCE_DIR}/app/studio/annotation)
+add_library(sl_readers_fuzz STATIC ${m}/classes.cpp ${m}/qa_record.cpp ${m}/json_util.cpp ${m}/output_file.cpp
+            ${m}/net/checkpoint_format.cpp ${m}/net/config.cpp ${m}/net/tokenizer.cpp ${m}/net/examples.cpp
+            ${m}/analysis/label_status.cpp ${a}/checksums.cpp ${a}/journal_file.cpp ${a}/journal_entry.cpp
+            ${a}/annotation_edit.cpp)
+target_include_directories(sl_readers_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(sl_readers_fuzz PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json)
+foreach(target fuzz_qa_jsonl fuzz_checkpoint fuzz_tokenizer fuzz_journal_line fuzz_recipe)
+  add_executable(${target} ${target}.cpp)
+  target_link_libraries(${target} PRIVATE sl_readers_fuzz)
+  target_compile_options(${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer)
+  sl_warnings(${target})
+endforeach()
+target_link_libraries(fuzz_recipe PRIVATE sl_viz)

@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Builds the loaders' libFuzzer targets with clang (ASan + UBSan, coverage-instrumented
-# sl_model) and runs each for a bounded time. Exit non-zero on the first crash / finding.
+# Builds the libFuzzer targets (loaders, QA records, checkpoint header and config, recipes,
+# journal lines, tokenizer) with clang (ASan + UBSan, coverage-instrumented) and runs each for
+# a bounded time. Exit non-zero on the first crash / finding.
 #   scripts/fuzz.sh [SECONDS_PER_TARGET]      (default 20; env SL_FUZZ_BUILD=build dir)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 secs="${1:-${SL_FUZZ_SECONDS:-20}}"
 build="${SL_FUZZ_BUILD:-$here/build-fuzz}"
-targets=(fuzz_scan_bin fuzz_nuscenes_table fuzz_kitti_text fuzz_pcd_boxes)
+targets=(fuzz_scan_bin fuzz_nuscenes_table fuzz_kitti_text fuzz_pcd_boxes fuzz_qa_jsonl fuzz_checkpoint fuzz_tokenizer
+         fuzz_recipe fuzz_journal_line)
 
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang)" >&2; exit 2; }
 san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"

@@ -1,6 +1,8 @@
 // Figure recipes from JSON, strictly: every key is known and typed, or the file is refused.
 #include "viz/recipe.h"
 
+#include <cmath>
+#include <cstdint>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <set>
@@ -27,14 +29,18 @@ void known_keys(const json& j, const std::set<std::string>& keys, const std::str
 
 int get_int(const json& j, const std::string& key, const std::string& where, int lo, int hi) {
   if (!j.is_number_integer()) bad(where, key, "expected an integer");
+  const std::string range = "expected " + std::to_string(lo) + ".." + std::to_string(hi);
+  if (j.is_number_unsigned() && j.get<uint64_t>() > uint64_t(hi)) bad(where, key, range);
   const long v = j.get<long>();
-  if (v < lo || v > hi) bad(where, key, "expected " + std::to_string(lo) + ".." + std::to_string(hi));
+  if (v < lo || v > hi) bad(where, key, range);
   return int(v);
 }
 
 float get_float(const json& j, const std::string& key, const std::string& where) {
   if (!j.is_number()) bad(where, key, "expected a number");
-  return j.get<float>();
+  const double v = j.get<double>();  // 1e300 would not fit a float: refused, not made infinite
+  if (!std::isfinite(v) || std::fabs(v) > 1e30) bad(where, key, "expected a finite number up to 1e30, got " + j.dump());
+  return float(v);
 }
 
 std::string get_string(const json& j, const std::string& key, const std::string& where) {
@@ -50,7 +56,7 @@ bool get_bool(const json& j, const std::string& key, const std::string& where) {
 ScalarRange get_range(const json& j, const std::string& key, const std::string& where) {
   if (!j.is_array() || j.size() != 2 || !j[0].is_number() || !j[1].is_number())
     bad(where, key, "expected [lo, hi]");
-  ScalarRange r{j[0].get<float>(), j[1].get<float>()};
+  ScalarRange r{get_float(j[0], key, where), get_float(j[1], key, where)};
   if (!(r.hi > r.lo)) bad(where, key, "expected lo < hi");
   return r;
 }
