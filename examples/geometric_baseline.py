@@ -180,7 +180,7 @@ def main():
     by_scan = {}
     for r in records:
         by_scan.setdefault(r["sample_token"], []).append(r)
-    with st.TraceWriter(args.out) as w:
+    with st.TraceWriter(args.out, inputs=[args.qa]) as w:
         for token, recs in by_scan.items():
             t0 = time.perf_counter()
             scan = Scan(token, os.path.join(args.dataroot, recs[0]["lidar_path"]))

@@ -309,11 +309,24 @@ std::string trace_to_json_line(const Trace& t) {
   return s;
 }
 
+TraceWriter::TraceWriter(const std::string& path, const std::vector<std::string>& inputs, TraceLayout layout)
+    : layout_(layout) {
+  file_.emplace(path, inputs);
+}
+
+// In the streamed form the text buffer holds at most one scan's lines before it goes to disk.
+void TraceWriter::drain() {
+  if (!file_ || text_.empty()) return;
+  file_->write(text_);
+  text_.clear();
+}
+
 void TraceWriter::add(const Trace& t) {
   if (layout_ == TraceLayout::per_question || t.sample_token.empty()) {
     flush_scan();
     text_ += trace_to_json_line(t);
     text_ += '\n';
+    drain();
     return;
   }
   if (!pending_.empty()) {
@@ -341,6 +354,7 @@ void TraceWriter::flush_scan() {
   write_scan_block(o, id, *g, first);
   for (const auto& t : pending_) write_question(o, id, t);
   pending_.clear();
+  drain();
 }
 
 const std::string& TraceWriter::text() {
@@ -348,7 +362,11 @@ const std::string& TraceWriter::text() {
   return text_;
 }
 
-void TraceWriter::finish(const std::string& path) { write_file_atomically(path, text()); }
+void TraceWriter::commit() {
+  flush_scan();
+  drain();
+  if (file_) file_->commit();
+}
 
 std::string traces_to_jsonl(const std::vector<Trace>& traces, TraceLayout layout) {
   TraceWriter w(layout);

@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "model/output_file.h"
+
 namespace model {
 
 using Vec2f = std::array<float, 2>;
@@ -98,19 +100,26 @@ void write_traces_jsonl(const std::string& path, const std::vector<Trace>& trace
                         TraceLayout layout = TraceLayout::scan_blocks);
 
 // Appends traces one by one; in the scan-block layout it keeps the traces of the current scan
-// until a trace of another scan (or finish) comes, then writes that scan's block once and its
-// question records. Memory holds one scan's traces plus the text written so far.
+// until a trace of another scan (or the end) comes, then writes that scan's block once and its
+// question records. Written to a file, memory holds one scan's traces, whatever the count.
 class TraceWriter {
  public:
+  // In memory: text() returns the file's content.
   explicit TraceWriter(TraceLayout layout = TraceLayout::scan_blocks) : layout_(layout) {}
+  // Streamed to `path` (model/output_file.h: checked against `inputs`, in place on commit()).
+  TraceWriter(const std::string& path, const std::vector<std::string>& inputs,
+              TraceLayout layout = TraceLayout::scan_blocks);
   void add(const Trace& t);
-  // Writes out what is pending; the text is complete after this.
+  // Writes out what is pending; the in-memory text is complete after this.
   const std::string& text();
-  void finish(const std::string& path);  // atomic write of text()
+  // Streamed form: writes out what is pending and puts the file in place.
+  void commit();
 
  private:
   void flush_scan();
+  void drain();
   TraceLayout layout_;
+  std::optional<OutputFile> file_;
   std::string text_;
   std::vector<Trace> pending_;  // traces of one scan, sharing tokens and proposal geometry
   std::set<std::string> used_ids_;

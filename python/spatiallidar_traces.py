@@ -139,12 +139,16 @@ def record(qa_id, model, variant, answer_text, *, pred_class=None, pred_xy=None,
 
 
 class TraceWriter:
-    """Writes a traces file in the scan-block form; the file appears complete or not at all."""
+    """Writes a traces file in the scan-block form; the file appears complete or not at all.
+    `inputs` are files the traces must not replace (the QA file, say)."""
 
-    def __init__(self, path):
+    def __init__(self, path, inputs=()):
+        for i in inputs:
+            if os.path.exists(path) and os.path.exists(i) and os.path.samefile(path, i):
+                raise ValueError(f"{path}: is the input {i}; write the traces to another file")
         self.path = path
-        self._tmp = path + ".tmp"
-        self._f = open(self._tmp, "w", encoding="utf-8")
+        self._tmp = f"{path}.{os.getpid()}.tmp"
+        self._f = open(self._tmp, "x", encoding="utf-8")
         self._scans = {}  # block id -> (number of tokens, number of proposals)
 
     def _line(self, obj):

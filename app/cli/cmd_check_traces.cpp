@@ -9,6 +9,7 @@
 #include "app/cli/dataset_args.h"
 #include "model/analysis/trace_checks.h"
 #include "model/dataset.h"
+#include "model/output_file.h"
 
 namespace app {
 
@@ -32,6 +33,7 @@ int cmd_check_traces(int argc, char** argv) {
   if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
   a.reject_unknown({"traces", "qa", "dataroot", "format", "version", "expand"});
   const std::string path = a.required("traces");
+  if (auto out = a.maybe("expand")) model::check_outputs({*out}, {path, a.get("qa", "")});
   model::TraceReadResult r = model::check_traces_file(path);
   std::vector<model::QaRecord> records;
   if (auto qa = a.maybe("qa")) records = model::read_qa_jsonl(*qa);
@@ -50,8 +52,9 @@ int cmd_check_traces(int argc, char** argv) {
   }
   std::printf("check-traces: %s: %zu question records, no problems\n", path.c_str(), r.traces.size());
   if (auto out = a.maybe("expand")) {
-    if (*out == path) throw UsageError("--expand must name a new file, not the traces being read");
-    model::write_traces_jsonl(*out, r.traces, model::TraceLayout::per_question);
+    model::TraceWriter w(*out, {path, a.get("qa", "")}, model::TraceLayout::per_question);
+    for (const auto& t : r.traces) w.add(t);
+    w.commit();
   }
   return 0;
 }

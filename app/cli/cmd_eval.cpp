@@ -21,7 +21,8 @@ int cmd_eval(int argc, char** argv) {
          "The checkpoint defaults to the shipped model (assets/model/spatiallidar_lm.ckpt). Prints\n"
          "accuracy within 0.5/1/2 m (localization, single-step, multi-step), exact match (object\n"
          "identification, class of single/multi-step answers, maneuver), mean per-query latency at\n"
-         "batch 1 and peak memory; --traces writes one SPEC-MODEL section 6 record per query.\n",
+         "batch 1 and peak memory; --traces writes a trace per query (docs/traces.md: one scan block\n"
+         "per scan, then its question records).\n",
          {"quiet"});
   if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
   a.reject_unknown({"dataroot", "qa", "out", "checkpoint", "split", "traces", "limit", "threads", "md", "version",

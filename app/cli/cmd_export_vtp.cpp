@@ -26,7 +26,7 @@ const char* kUsage =
     "(12 edges and a heading tick each; cell arrays box_class, box_index).\n"
     "  --dataroot D     dataset root (--format nuscenes|kitti|pcd, --version V as for `info`)\n"
     "  --sample TOKEN   the keyframe (default: the trace's sample, else the first keyframe)\n"
-    "  --traces T --id ID  the trace of record ID (SPEC-MODEL section 6) to attach\n"
+    "  --traces T --id ID  the trace of record ID (docs/traces.md) to attach\n"
     "  --out FILE       the .vtp to write\n";
 
 }  // namespace

@@ -51,7 +51,7 @@ const char* kUsage =
     "  --dataroot D      dataset root; --format nuscenes|kitti|pcd, --version V as for `info`\n"
     "  --sample TOKEN    keyframe to draw (default: the QA record's, else the first keyframe)\n"
     "  --qa FILE --id ID the QA record (needed by qa and composite; names the trace)\n"
-    "  --traces T        traces JSONL (SPEC-MODEL section 6) holding the record's trace\n"
+    "  --traces T        traces JSONL (docs/traces.md) holding the record's trace\n"
     "  --checkpoint C    compute the trace now with the network ('default' = shipped model)\n"
     "  --figure KIND     figure kind (a recipe's \"figure\" is used when absent)\n"
     "  --size N          width = height in pixels (default 1024; overrides the recipe)\n"

@@ -7,7 +7,7 @@
 #include "app/cli/dataset_args.h"
 #include "model/analysis/eval_report.h"
 #include "model/dataset.h"
-#include "model/json_util.h"
+#include "model/output_file.h"
 
 namespace app {
 
@@ -26,17 +26,25 @@ int cmd_score(int argc, char** argv) {
   if (opt.split != "val" && opt.split != "train" && opt.split != "all")
     throw UsageError("--split must be val, train or all");
   const std::string traces_path = a.required("traces");
-  const std::string out = a.required("out");
+  const std::string qa_path = a.required("qa");
+  std::vector<std::string> outputs{a.required("out")};
+  if (auto md = a.maybe("md")) outputs.push_back(*md);
+  std::vector<std::string> inputs{traces_path, qa_path};
+  model::check_outputs(outputs, inputs);
   const auto traces = model::read_traces_jsonl(traces_path);
-  const auto records = model::read_qa_jsonl(a.required("qa"));
+  const auto records = model::read_qa_jsonl(qa_path);
   model::Dataset ds;
-  if (a.has("dataroot")) ds = model::load_dataset(dataset_options(a));
+  if (a.has("dataroot")) {
+    ds = model::load_dataset(dataset_options(a));
+    const auto more = model::dataset_inputs(ds);
+    inputs.insert(inputs.end(), more.begin(), more.end());
+  }
   const auto rep = model::score_traces(traces, records, ds.keyframes, opt, traces_path);
   const std::string tables = model::report_tables(rep);
   std::printf("%s", tables.c_str());
-  model::write_file_atomically(out, model::report_to_json(rep) + "\n");
-  if (auto md = a.maybe("md")) model::write_file_atomically(*md, tables);
   if (rep.queries == 0) throw std::runtime_error(traces_path + ": no trace answers a record of split '" + opt.split + "'");
+  model::write_output(outputs[0], model::report_to_json(rep) + "\n", inputs);
+  if (outputs.size() > 1) model::write_output(outputs[1], tables, inputs);
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <algorithm>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
@@ -40,7 +41,9 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
     per_scan[r.sample_token].push_back(&r);
     ++taken;
   }
-  TraceWriter traces;  // the text of one scan block per scan, not every question's tokens
+  // Streamed: one scan block per scan, so memory stays flat in the number of questions.
+  std::optional<TraceWriter> traces;
+  if (!opt.traces_path.empty()) traces.emplace(opt.traces_path, std::vector<std::string>{});
   double sum_q = 0, sum_e = 0;
   int done = 0;
   const auto t0 = std::chrono::steady_clock::now();
@@ -66,7 +69,7 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
       sum_q += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tq).count();
       ++rep.queries;
       add_query(rep, *r, tr, r->target ? find_box(sc, r->target->annotation_token) : nullptr);
-      if (!opt.traces_path.empty()) traces.add(tr);
+      if (traces) traces->add(tr);
       add_object_shares(rep, sc, *r, tr, !scan_proposals_counted);
       scan_proposals_counted |= !tr.proposals.empty();
       ++done;
@@ -80,7 +83,7 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
   rep.mean_query_ms = rep.queries ? sum_q / rep.queries : 0;
   rep.mean_encode_ms = rep.scans ? sum_e / rep.scans : 0;
   rep.peak_rss_mb = peak_rss_mb();
-  if (!opt.traces_path.empty()) traces.finish(opt.traces_path);
+  if (traces) traces->commit();
   return rep;
 }
 

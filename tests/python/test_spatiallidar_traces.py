@@ -70,6 +70,14 @@ class Writer(unittest.TestCase):
                     r = subprocess.run([BIN, "check-traces", "--traces", path], capture_output=True, text=True)
                     self.assertEqual(r.returncode, 0, r.stdout + r.stderr)
 
+    def test_writer_refuses_to_replace_an_input(self):
+        with tempfile.TemporaryDirectory() as d:
+            qa = os.path.join(d, "qa.jsonl")
+            open(qa, "w").write("{}\n")
+            with self.assertRaisesRegex(ValueError, "is the input"):
+                st.TraceWriter(qa, inputs=[qa])
+            self.assertEqual(open(qa).read(), "{}\n")
+
     def test_failed_writer_leaves_no_file(self):
         with tempfile.TemporaryDirectory() as d:
             path = os.path.join(d, "t.jsonl")

@@ -128,6 +128,17 @@ for l in open(sys.argv[1]):
 [[ -s $dir/geo.png ]] || fail "render wrote no PNG"
 [[ -n ${SL_TRACES_FIGURE:-} ]] && cp "$dir/geo.png" "$SL_TRACES_FIGURE"
 
+# Outputs never replace inputs: score onto the QA file, --expand onto the traces.
+before=$(md5sum < "$dir/qa.jsonl")
+"$BIN" score --traces "$dir/geo.jsonl" --qa "$dir/qa.jsonl" --out "$dir/qa.jsonl" >/dev/null 2>&1 &&
+  fail "score --out onto the QA file was not refused"
+[[ $(md5sum < "$dir/qa.jsonl") == "$before" ]] || fail "score changed its QA input"
+"$BIN" check-traces --traces "$dir/geo.jsonl" --expand "$dir/geo.jsonl" >/dev/null 2>&1 &&
+  fail "check-traces --expand onto its input was not refused"
+"$BIN" check-traces --traces "$dir/geo.jsonl" --expand "$dir/flat.jsonl" >/dev/null || fail "--expand exited $?"
+[[ $(grep -c '"tokens"' "$dir/flat.jsonl") -eq $(grep -vc '"kind":"scan"' "$dir/geo.jsonl") ]] ||
+  fail "--expand did not write one self-contained record per question"
+
 # --- malformed traces -----------------------------------------------------------------------
 # Each case edits the first question record (line 2) of the baseline's file in one way.
 expect_problem() {  # name, python expression on the record r, expected message prefix (regex)

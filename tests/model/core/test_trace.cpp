@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstring>
 #include <random>
 
@@ -155,6 +156,18 @@ TEST(Trace, ScanBlocksExpandLosslesslyIntoPerQuestionRecords) {
   EXPECT_FALSE(from_blocks[2].hops[1].p_hat.has_value());
   ASSERT_TRUE(from_blocks[0].prl.has_value());
   EXPECT_EQ(from_blocks[0].prl->M, 8);
+}
+
+TEST(Trace, StreamedWriterWritesWhatTheInMemoryOneHolds) {
+  const auto traces = mixed_set();
+  const std::string path = ::testing::TempDir() + "sl_trace_stream.jsonl";
+  model::TraceWriter w(path, {});
+  for (const auto& t : traces) w.add(t);
+  w.commit();
+  const auto back = model::read_traces_jsonl(path);
+  ASSERT_EQ(back.size(), traces.size());
+  EXPECT_EQ(model::traces_to_jsonl(back), model::traces_to_jsonl(traces));
+  std::remove(path.c_str());
 }
 
 TEST(Trace, ScanComingBackWithOtherTokensGetsItsOwnBlock) {
