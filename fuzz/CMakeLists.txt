@@ -24,7 +24,7 @@ endforeach()
 
 # The trace reader (model/trace*.cpp): reading, the invariants of what it accepts, write + re-read.
 add_library(sl_trace_fuzz STATIC ${PROJECT_SOURCE_DIR}/model/trace.cpp ${PROJECT_SOURCE_DIR}/model/trace_read.cpp
-            ${PROJECT_SOURCE_DIR}/model/json_util.cpp)
+            ${PROJECT_SOURCE_DIR}/model/json_util.cpp ${PROJECT_SOURCE_DIR}/model/output_file.cpp)
 target_include_directories(sl_trace_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sl_trace_fuzz PRIVATE nlohmann_json::nlohmann_json)
 add_executable(fuzz_trace_reader fuzz_trace_reader.cpp)
