@@ -108,15 +108,20 @@ out=$("$BIN" check-traces --traces "$dir/geo.jsonl" --qa "$dir/qa.jsonl" --datar
 [[ $have_jsonschema -eq 1 ]] && schema_check "$dir/geo.jsonl"
 "$BIN" score --traces "$dir/geo.jsonl" --qa "$dir/qa.jsonl" --dataroot "$dir/sim" --out "$dir/geo_score.json" \
   >/dev/null || fail "score on the baseline's traces exited $?"
-python3 - "$dir/geo_score.json" "$dir/qa.jsonl" <<'EOF' || fail "the baseline's score"
-import json, sys
+"$PY" - "$dir/geo_score.json" "$dir/qa.jsonl" "$dir/geo.jsonl" <<'EOF' || fail "the baseline's score"
+import json, math, sys
+# score's accuracies equal the ones computed here from the traces' p^ and the QA targets.
 s = json.load(open(sys.argv[1]))
-n = sum(1 for l in open(sys.argv[2]) if l.strip())
-assert s["queries"] == n, (s["queries"], n)
-loc = s["tasks"]["localization"]
-assert loc["n"] > 0 and "failures" in loc, loc
-# Geometry alone finds some objects (a PRL-shaped retrieval is being scored), not all.
-assert 0 < loc["acc_2m"] < 100, loc
+recs = {r["id"]: r for r in map(json.loads, open(sys.argv[2]))}
+traces = [t for t in map(json.loads, open(sys.argv[3])) if t.get("kind") != "scan"]
+assert s["queries"] == len(recs) == len(traces), (s["queries"], len(recs), len(traces))
+for task in ("localization", "single_step", "multi_step"):
+    ts = [t for t in traces if recs[t["qa_id"]]["task"] == task]
+    n = len(ts)
+    assert s["tasks"][task]["n"] == n and "failures" in s["tasks"][task], (task, s["tasks"][task])
+    for key, r in (("acc_0.5m", 0.5), ("acc_1m", 1.0), ("acc_2m", 2.0)):
+        hits = sum(1 for t in ts if t["pred_xy"] and math.dist(t["pred_xy"], recs[t["qa_id"]]["target"]["xy"]) <= r)
+        assert abs(s["tasks"][task][key] - 100.0 * hits / max(n, 1)) < 1e-9, (task, key, s["tasks"][task][key], hits, n)
 EOF
 id=$(python3 -c 'import json,sys
 for l in open(sys.argv[1]):
