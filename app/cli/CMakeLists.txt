@@ -18,7 +18,7 @@ install(TARGETS spatiallidar RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 
 # Each subcommand file is added by the part that owns it; a missing one is served by
 # cmd_unavailable.cpp so the program always links and says what is not built.
-set(SL_CLI_COMMANDS sim info qa render export_vtp check_traces score realism)
+set(SL_CLI_COMMANDS sim info qa render export_vtp check_traces score realism merge_reports)
 # Subcommands that need the network: in the module when sl_net is built, else unavailable.
 set(SL_NET_COMMANDS pretrain_encoder train eval ask serve)
 set(missing "")

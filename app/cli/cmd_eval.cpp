@@ -10,6 +10,7 @@
 #include "model/dataset.h"
 #include "model/net/evaluator.h"
 #include "model/output_file.h"
+#include "model/qa/generator.h"
 
 namespace app {
 
@@ -17,15 +18,17 @@ int cmd_eval(int argc, char** argv) {
   Args a(argc, argv,
          "usage: spatiallidar eval --dataroot D --qa qa.jsonl --out report.json [--checkpoint ckpt]\n"
          "         [--split val|train|all] [--traces traces.jsonl] [--limit N] [--threads N] [--md table.md]\n"
-         "         [--version V] [--format nuscenes|kitti]\n"
+         "         [--version V] [--format nuscenes|kitti] [--shard i/n]\n"
          "The checkpoint defaults to the shipped model (assets/model/spatiallidar_lm.ckpt). Prints\n"
          "accuracy within 0.5/1/2 m (localization, single-step, multi-step), exact match (object\n"
          "identification, class of single/multi-step answers, maneuver), mean per-query latency at\n"
-         "batch 1 and peak memory; --traces writes one SPEC-MODEL section 6 record per query.\n",
+         "batch 1 and peak memory; --traces writes one SPEC-MODEL section 6 record per query.\n"
+         "--shard i/n (0-based) evaluates the i-th contiguous block of the scans; `merge-reports`\n"
+         "combines the n shard reports into the unsharded tables.\n",
          {"quiet"});
   if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
   a.reject_unknown({"dataroot", "qa", "out", "checkpoint", "split", "traces", "limit", "threads", "md", "version",
-                    "format", "quiet"});
+                    "format", "quiet", "shard"});
   const std::string split = a.get("split", "val");
   if (split != "val" && split != "train" && split != "all") throw UsageError("--split must be val, train or all");
   const std::string ckpt = a.get("checkpoint", model::default_checkpoint_path());
@@ -54,10 +57,19 @@ int cmd_eval(int argc, char** argv) {
   opt.traces_path = traces_path;
   opt.limit = static_cast<int>(a.get_int("limit", 0));
   opt.quiet = a.has("quiet");
+  if (auto s = a.maybe("shard")) {
+    try {
+      const model::QaShard shard = model::parse_shard(*s);
+      opt.shard_index = shard.index;
+      opt.shard_count = shard.count;
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--") + e.what());
+    }
+  }
   auto rep = model::evaluate(session, ds.keyframes, records, opt);
   const std::string tables = model::report_tables(rep);
   std::printf("%s", tables.c_str());
-  if (rep.queries == 0) throw std::runtime_error("no QA record of split '" + split + "' could be evaluated");
+  if (rep.queries == 0 && opt.shard_count == 1) throw std::runtime_error("no QA record of split '" + split + "' could be evaluated");
   report.write(model::report_to_json(rep) + "\n");
   report.commit();
   if (md) {

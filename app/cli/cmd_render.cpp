@@ -21,6 +21,7 @@
 #include "app/cli/dataset_args.h"
 #include "model/dataset.h"
 #include "model/output_file.h"
+#include "model/qa/generator.h"
 #include "model/qa_record.h"
 #include "model/trace.h"
 #include "viz/bev_layers.h"
@@ -39,7 +40,7 @@ const char* kUsage =
     "usage: spatiallidar render --dataroot D [--sample TOKEN] [--qa qa.jsonl --id ID]\n"
     "                           [--traces T | --checkpoint C] --figure KIND --out fig.png [--size 1024]\n"
     "       spatiallidar render --dataroot D --ids FILE [--qa qa.jsonl] [--traces T | --checkpoint C]\n"
-    "                           --recipe recipe.json --out DIR [--jobs N]\n"
+    "                           --recipe recipe.json --out DIR [--jobs N] [--shard i/n]\n"
     "\n"
     "Renders BEV figures headless (no display needed): PNG, or SVG / PDF vector files with the\n"
     "text as text, chosen by the extension of --out (of the recipe's \"out\" in a batch).\n"
@@ -61,7 +62,9 @@ const char* kUsage =
     "  --recipe R        figure recipe JSON (see viz/recipe.h): extent, size, colormaps,\n"
     "                    per-sample or shared normalisation, top-k masking, layers, titles\n"
     "  --out PATH        the figure file: .png, .svg or .pdf (single), or the output folder (batch)\n"
-    "  --jobs N          batch worker threads (default 1)\n";
+    "  --jobs N          batch worker threads (default 1)\n"
+    "  --shard i/n       batch: only the i-th contiguous block (0-based) of the list's scans, so\n"
+    "                    each scan is loaded (and encoded, with --checkpoint) by one shard\n";
 
 struct Job {
   std::string id;          // QA id or sample token
@@ -222,6 +225,33 @@ std::vector<Job> make_jobs(const Args& args, const RenderInputs& in, bool batch)
   return jobs;
 }
 
+// --shard i/n: the jobs of the i-th contiguous block of the batch's distinct scans (in the
+// order the list first names them). "shared" normalisation would take its ranges per shard.
+void shard_jobs(const Args& args, const viz::Recipe& recipe, std::vector<Job>& jobs) {
+  const auto text = args.maybe("shard");
+  if (!text) return;
+  model::QaShard shard;
+  try {
+    shard = model::parse_shard(*text);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
+  if (shard.count > 1 && recipe.normalisation == viz::Normalisation::shared)
+    throw UsageError("--shard with the recipe's \"normalisation\": \"shared\" would give each shard its own "
+                     "ranges; use \"per_sample\" or fixed ranges");
+  std::vector<size_t> scans;  // distinct scene indices, first-named first
+  std::map<size_t, size_t> rank;
+  for (const auto& j : jobs)
+    if (rank.emplace(j.scene_index, scans.size()).second) scans.push_back(j.scene_index);
+  const auto [begin, end] = model::shard_range(scans.size(), shard);
+  std::vector<Job> kept;
+  for (const auto& j : jobs) {
+    const size_t r = rank[j.scene_index];
+    if (r >= begin && r < end) kept.push_back(j);
+  }
+  jobs = std::move(kept);
+}
+
 // --checkpoint: the traces computed now (one session, scans encoded once each), before the
 // parallel part.
 void compute_traces(const Args& args, RenderInputs& in, std::vector<Job>& jobs) {
@@ -363,11 +393,12 @@ int cmd_render(int argc, char** argv) {
     return 0;
   }
   args.reject_unknown({"dataroot", "format", "version", "sample", "qa", "id", "traces", "checkpoint", "figure", "out",
-                       "size", "ids", "recipe", "jobs", "coloring", "extent", "title"});
+                       "size", "ids", "recipe", "jobs", "coloring", "extent", "title", "shard"});
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
   if (args.has("traces") && args.has("checkpoint")) throw UsageError("give --traces or --checkpoint, not both");
   if (args.has("ids") && (args.has("id") || args.has("sample")))
     throw UsageError("--ids renders a batch; do not combine it with --id or --sample");
+  if (args.has("shard") && !args.has("ids")) throw UsageError("--shard splits a batch: it needs --ids FILE");
   if (args.has("id") && !args.has("qa")) throw UsageError("--id needs --qa FILE");
   const bool batch = args.has("ids");
   const std::string out = args.required("out");
@@ -380,6 +411,12 @@ int cmd_render(int argc, char** argv) {
   RenderInputs in;
   load_inputs(args, in, phase);
   std::vector<Job> jobs = make_jobs(args, in, batch);
+  shard_jobs(args, recipe, jobs);
+  if (jobs.empty()) {  // more shards than scans: this one has nothing to draw
+    std::fprintf(stderr, "shard %s: no scans of the list fall in this shard; nothing to render\n",
+                 args.required("shard").c_str());
+    return 0;
+  }
   compute_traces(args, in, jobs);
   name_outputs(jobs, in, recipe, out, batch);
   check_render_outputs(args, in, jobs);

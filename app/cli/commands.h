@@ -18,5 +18,6 @@ int cmd_check_traces(int argc, char** argv);
 int cmd_score(int argc, char** argv);
 int cmd_serve(int argc, char** argv);
 int cmd_realism(int argc, char** argv);
+int cmd_merge_reports(int argc, char** argv);
 
 }  // namespace app

@@ -29,6 +29,7 @@ const Command kCommands[] = {
     {"score", app::cmd_score, "the eval tables for any model's traces file"},
     {"serve", app::cmd_serve, "the model behind the backend protocol (JSON lines on stdin/stdout)"},
     {"realism", app::cmd_realism, "compare a simulated world with a real one (statistics + figure)"},
+    {"merge-reports", app::cmd_merge_reports, "combine the reports of eval --shard i/n into one run's"},
 };
 
 void print_help() {

@@ -9,6 +9,7 @@ target_sources(sl_model PRIVATE
   triage_table.cpp
   triage_summary.cpp
   eval_report.cpp
+  report_merge.cpp
   trace_checks.cpp
 
   realism.cpp

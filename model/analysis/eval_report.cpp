@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/analysis/query_metrics.h"
+#include "model/analysis/report_merge.h"
 
 namespace model {
 
@@ -21,6 +22,7 @@ void score(const QaRecord& r, const Trace& tr, const QueryMetrics& q, TaskMetric
   if (is_coordinate_task(r.task)) {
     if (q.error_m) {
       m.sum_error_m += *q.error_m;
+      m.errors_m.push_back(*q.error_m);
       ++m.with_coordinate;
       for (int k = 0; k < 3; ++k) m.within[k] += q.hit[k];
     } else {
@@ -157,10 +159,14 @@ std::string report_to_json(const EvalReport& r) {
     if (task == Task::maneuver) o["acc"] = pct(m.exact, m.n);
     t[task_name(task)] = o;
   }
-  j["mean_query_ms_batch1"] = r.mean_query_ms;
-  j["mean_encode_ms"] = r.mean_encode_ms;
-  if (r.timing_from_traces) j["timing_from"] = "traces";  // timing_ms as the model wrote it
-  else j["peak_rss_mb"] = r.peak_rss_mb;
+  if (!r.shard_timings.empty()) {
+    add_shard_timings_json(r, j);
+  } else {
+    j["mean_query_ms_batch1"] = r.mean_query_ms;
+    j["mean_encode_ms"] = r.mean_encode_ms;
+    if (r.timing_from_traces) j["timing_from"] = "traces";  // timing_ms as the model wrote it
+    else j["peak_rss_mb"] = r.peak_rss_mb;
+  }
   if (r.object_shares.proposals > 0) {
     auto& z = j["object_shares"];
     z["proposals"] = r.object_shares.proposals;
@@ -168,6 +174,7 @@ std::string report_to_json(const EvalReport& r) {
     z["coordinate_questions"] = r.object_shares.questions;
     z["argmax_alpha_share"] = r.object_shares.argmax_share();
   }
+  if (r.shard_count > 1 && r.shard_timings.empty()) add_merge_data_json(r, j);
   return j.dump(2);
 }
 
@@ -226,7 +233,9 @@ std::string report_tables(const EvalReport& r) {
   row("class, single-step", ss.n, ss.class_correct);
   row("class, multi-step", ms.n, ms.class_correct);
   row("maneuver", mv.n, mv.exact);
-  if (r.timing_from_traces)
+  if (!r.shard_timings.empty())
+    b[0] = '\0';  // the shards' lines follow below
+  else if (r.timing_from_traces)
     std::snprintf(b, sizeof b,
                   "\nmean per-query latency from the traces' timing_ms (lm + prl): %.2f ms; mean new-scan encoding "
                   "(encoder): %.1f ms\n",
@@ -236,7 +245,7 @@ std::string report_tables(const EvalReport& r) {
                   "\nmean per-query latency at batch 1: %.2f ms (scan encoded); mean new-scan encoding: %.1f ms; "
                   "peak memory (VmHWM): %.0f MB\n",
                   r.mean_query_ms, r.mean_encode_ms, r.peak_rss_mb);
-  os << b;
+  os << b << (r.shard_timings.empty() ? "" : shard_timings_lines(r));
   if (r.skipped_unknown_words || r.skipped_no_scan)
     os << "skipped: " << r.skipped_unknown_words << " records with unknown words, " << r.skipped_no_scan
        << " records whose keyframe is not in the dataroot\n";

@@ -37,6 +37,15 @@ struct TaskMetrics {
   std::array<int, 3> prl_within{};  // the model's own hits over these queries
   std::array<int, 3> ceiling_given_j_star{};
   std::array<int, 3> ceiling_best_proposal{};
+  // Each coordinate answer's error in answer order: merge-reports re-sums them in the unsharded
+  // order, so a merged mean error is the unsharded one to the last bit.
+  std::vector<double> errors_m;
+};
+
+// One shard's own latency and memory (they do not add up across machines).
+struct ShardTiming {
+  int index = 0, count = 1, queries = 0, scans = 0;
+  double mean_query_ms = 0, mean_encode_ms = 0, peak_rss_mb = 0;
 };
 
 struct EvalReport {
@@ -49,6 +58,12 @@ struct EvalReport {
   // score: latency is the traces' own timing_ms (lm + prl, and encoder per scan), memory unknown.
   bool timing_from_traces = false;
   ObjectShares object_shares;   // zero-shot readout: proposals (and argmax-alpha) on annotated objects
+  // eval --shard i/n: the report of shard i (count 1 = the whole run). A shard report also
+  // writes the raw data merge-reports needs ("merge_data").
+  int shard_index = 0, shard_count = 1;
+  // A merged report (model/analysis/report_merge.h): each shard's timing, in shard order; its
+  // JSON and tables list these instead of one latency and memory.
+  std::vector<ShardTiming> shard_timings;
 };
 
 // Adds one answered query to rep.tasks (not to rep.queries or the timings). `target_box` is the

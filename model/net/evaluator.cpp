@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iterator>
 #include <algorithm>
 #include <map>
 #include <sstream>
@@ -12,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/dataset.h"
+#include "model/qa/generator.h"
 
 namespace model {
 
@@ -36,9 +38,22 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
   for (const auto& r : records) {
     if (opt.split != "all" && r.split != opt.split) continue;
     if (opt.limit > 0 && taken >= opt.limit) break;
-    if (!by_token.count(r.sample_token)) { ++rep.skipped_no_scan; continue; }
+    if (!by_token.count(r.sample_token)) {
+      if (opt.shard_index == 0) ++rep.skipped_no_scan;
+      continue;
+    }
     per_scan[r.sample_token].push_back(&r);
     ++taken;
+  }
+  rep.shard_index = opt.shard_index;
+  rep.shard_count = opt.shard_count;
+  if (opt.shard_count > 1) {  // keep the shard's block of scans
+    const auto [begin, end] =
+        shard_range(per_scan.size(), QaShard{opt.shard_index, opt.shard_count});
+    auto first = std::next(per_scan.begin(), static_cast<long>(begin));
+    auto last = std::next(per_scan.begin(), static_cast<long>(end));
+    per_scan.erase(last, per_scan.end());
+    per_scan.erase(per_scan.begin(), first);
   }
   TraceWriter traces;  // the text of one scan block per scan, not every question's tokens
   double sum_q = 0, sum_e = 0;

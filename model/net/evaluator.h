@@ -20,6 +20,10 @@ struct EvalOptions {
   std::string traces_path;      // "" = no traces
   int limit = 0;                // > 0: at most this many records (a quick check)
   bool quiet = false;
+  // --shard i/n: only the i-th contiguous block of the run's scans (in the order the run
+  // encodes them: by sample token), so each scan is encoded by one shard. The records the
+  // dataroot has no scan for are counted by shard 0.
+  int shard_index = 0, shard_count = 1;
 };
 
 // Scenes need not have points; they are loaded (and freed) scan by scan.

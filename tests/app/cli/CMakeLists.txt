@@ -19,3 +19,7 @@ set_tests_properties(cli_traces PROPERTIES LABELS "cli" TIMEOUT 300)
 # Vector figures by the output's extension.
 add_test(NAME cli_render_vector COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render_vector_test.sh $<TARGET_FILE:spatiallidar>)
 set_tests_properties(cli_render_vector PROPERTIES LABELS "cli" TIMEOUT 120)
+# Sharding: eval --shard + merge-reports == unsharded eval, render --ids --shard, the Slurm
+# example's local runner.
+add_test(NAME cli_shard COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_test.sh $<TARGET_FILE:spatiallidar> ${sl_have_net})
+set_tests_properties(cli_shard PROPERTIES LABELS "cli" TIMEOUT 300)
