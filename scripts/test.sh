@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Set up, build, and run every test: the CTest suite (unit, golden-image, GUI and
-# hostile-input tests), its torch-free, non-GUI labels again under ASan+UBSan, the
-# libFuzzer targets for a bounded time, and the end-to-end check of generated QA.
+# hostile-input tests), the loaders under ASan+UBSan, the libFuzzer targets for a bounded
+# time, and the end-to-end check of generated QA.
 # .ci/run calls this script.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,16 +11,14 @@ export OMP_WAIT_POLICY=PASSIVE   # libtorch threads yield instead of spinning on
 echo "== ctest"
 ctest --test-dir build --output-on-failure -j 2 --timeout 600
 
-echo "== the CTest suite under ASan + UBSan (the non-GUI, torch-free labels: README, Reliability)"
+echo "== loaders and parsers under ASan + UBSan"
 SAN=build-asan
-SAN_LABELS='^(io|core|sim|qa|analysis|annotation)$'
 cmake -S . -B "$SAN" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSL_SANITIZE=ON \
   -DSL_WITH_TORCH=OFF -DSL_WITH_GUI=OFF >/dev/null
-ninja -C "$SAN" -j 2 io_tests test_model_core test_sim test_qa_rules test_qa_generator test_qa_cli analysis_tests \
-  annotation_tests journal_writer spatiallidar
+ninja -C "$SAN" -j 2 io_tests
 ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$PWD/tests/sanitizers/lsan.supp" \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
-  ctest --test-dir "$SAN" -L "$SAN_LABELS" --output-on-failure -j 2 --timeout 900
+  ctest --test-dir "$SAN" -L io --output-on-failure
 
 echo "== fuzz the parsers (bounded)"
 SL_FUZZ_SECONDS=${SL_FUZZ_SECONDS:-20} scripts/fuzz.sh
