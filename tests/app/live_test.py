@@ -40,6 +40,10 @@ MIN_SATURATED = {"points": 40, "proposals": 200, "n_ref": 20}
 def saturated(r, g, b):
     return max(r, g, b) - min(r, g, b) > 80
 
+def dark(r, g, b):
+    return max(r, g, b) < 50
+
+
 failures = []
 
 
@@ -105,10 +109,15 @@ def main():
             res0, without = studio("layer_%s_none.png" % layer, ["--layers", layer])
             if not check(res.returncode == 0 and res0.returncode == 0, "layer %s rendered" % layer):
                 continue
-            n = Image(with_live).count(CANVAS, saturated)
-            n0 = Image(without).count(CANVAS, saturated)
             what = {"points": "beta on the N_ref tokens", "proposals": "proposals shaded by alpha, j*",
                     "n_ref": "the N_ref circle and p~"}[layer]
+            if layer == "n_ref":  # drawn in the figures' ink: a dark dashed circle and an outlined p~
+                n = Image(with_live).count(CANVAS, dark)
+                n0 = Image(without).count(CANVAS, dark)
+                check(n - n0 >= need, "layer %s: %s (%d dark pixels; %d without the answer)" % (layer, what, n, n0))
+                continue
+            n = Image(with_live).count(CANVAS, saturated)
+            n0 = Image(without).count(CANVAS, saturated)
             check(n >= need and n0 < 10, "layer %s: %s (%d saturated pixels; %d without the answer)" % (layer, what, n, n0))
 
         res, asked = studio("asked.png", ["--live", "--ask", "Where is the closest car to the ego vehicle?"])
