@@ -155,7 +155,7 @@ def matrix(cli, shipped_ckpt, w):
     assert rc == 0, out
     records = [json.loads(l) for l in open(qa) if l.strip()]
     trace_lines = [json.loads(l) for l in open(traces) if l.strip()]
-    grounded = [t for t in trace_lines if t.get("pred_xy") and t.get("p_coarse")] or trace_lines
+    grounded = [t for t in trace_lines if t.get("pred_xy") and t.get("p_coarse")] or [t for t in trace_lines if "qa_id" in t]
     tid = grounded[0]["qa_id"]
     scans = sorted(os.listdir(os.path.join(sim, "samples", "LIDAR_TOP")))
     scan0 = os.path.join(sim, "samples", "LIDAR_TOP", scans[0])
@@ -183,10 +183,12 @@ def matrix(cli, shipped_ckpt, w):
     def trace_variant(name, field, value):
         ts = [dict(t) for t in trace_lines]
         for t in ts:
-            if t["qa_id"] == tid:
+            if t.get("qa_id") == tid:  # scan blocks (format 2) have no qa_id
                 t[field] = value
         write(os.path.join(bad, name), "".join(json.dumps(t) + "\n" for t in ts))
         return os.path.join(bad, name)
+    traces_png = os.path.join(bad, "traces.png")  # a traces file whose name a figure could have
+    write(traces_png, open(traces).read())
     tr_huge = trace_variant("huge_pred.jsonl", "pred_xy", [1e30, -3e38])
     tr_far = trace_variant("far_coarse.jsonl", "p_coarse", [3e38, 3e38])
     tr_mid = trace_variant("mid_pred.jsonl", "pred_xy", [4e6, 7e5])
@@ -255,7 +257,10 @@ def matrix(cli, shipped_ckpt, w):
     case(k, "qa --out in a missing folder", cli, ["qa", "--dataroot", sim, "--out", "nowhere/qa.jsonl"], w, 1,
          ["does not exist"])
     case(k, "render --out the traces", cli, ["render", "--dataroot", sim, "--qa", qa, "--traces", traces, "--id", tid,
-                                             "--figure", "qa", "--out", traces], w, 1, ["is an input"])
+                                             "--figure", "qa", "--out", traces], w, 2, ["unknown figure extension"])
+    case(k, "render --out the traces, named .png", cli, ["render", "--dataroot", sim, "--qa", qa, "--traces",
+                                                         traces_png, "--id", tid, "--figure", "qa", "--out",
+                                                         traces_png], w, 1, ["is an input"])
     case(k, "export-vtp --out the scan", cli, ["export-vtp", "--dataroot", sim, "--out", scan0], w, 1, ["is an input"])
     os.symlink(os.path.join(inp, "qa.jsonl"), os.path.join(w, "planted.jsonl.tmp"))
     case(k, "qa --out beside a symlink planted at <out>.tmp", cli, ["qa", "--dataroot", sim, "--out", "planted.jsonl"],
