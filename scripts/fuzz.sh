@@ -7,14 +7,8 @@ set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 secs="${1:-${SL_FUZZ_SECONDS:-20}}"
 build="${SL_FUZZ_BUILD:-$here/build-fuzz}"
-# The loader targets run in CI. The reader targets (QA records, checkpoint header, tokenizer,
-# recipes, journal lines, traces, the backend protocol) were each run on their own branch but
-# not yet built together on main: run them with SL_FUZZ_ALL=1.
-targets=(fuzz_scan_bin fuzz_nuscenes_table fuzz_kitti_text fuzz_pcd_boxes)
-if [[ -n ${SL_FUZZ_ALL:-} ]]; then
-  targets+=(fuzz_qa_jsonl fuzz_checkpoint fuzz_tokenizer fuzz_recipe fuzz_journal_line fuzz_trace_reader
-            fuzz_backend_protocol)
-fi
+targets=(fuzz_scan_bin fuzz_nuscenes_table fuzz_kitti_text fuzz_pcd_boxes fuzz_qa_jsonl fuzz_checkpoint fuzz_tokenizer
+         fuzz_recipe fuzz_journal_line fuzz_trace_reader fuzz_backend_protocol)
 
 command -v clang++ >/dev/null || { echo "fuzz.sh: clang++ not found (apt-get install clang)" >&2; exit 2; }
 san="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
