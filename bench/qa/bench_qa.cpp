@@ -2,7 +2,7 @@
 // scenes of 70 boxes built in memory (4 lanes of traffic both ways, parked rows on both
 // kerbs, pedestrian groups and cyclists on the sidewalks), then every rule and record of a
 // keyframe.
-// Goal (issue 3): >= 20,000 keyframes/s per core. Run: bench_qa --benchmark_repetitions=5
+// Goal: >= 20,000 keyframes/s per core. Run: bench_qa --benchmark_repetitions=5
 #include <benchmark/benchmark.h>
 
 #include <cmath>

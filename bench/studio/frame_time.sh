@@ -2,7 +2,7 @@
 # Frame time of spatiallidar-studio at 1280x800 with software GL (Mesa llvmpipe) under Xvfb,
 # every layer on, the view panning one pixel per frame: one scan (~30-35k points) and ten
 # aggregated sweeps (~350k). Prints the median, p90 and the process CPU time per frame.
-# Goals (issue 6): median < 16 ms for one scan, < 33 ms for ten sweeps.
+# Goals: median < 16 ms for one scan, < 33 ms for ten sweeps.
 # The canvas is redrawn every frame (the view moves); the rest of the UI is redrawn only when
 # its draw data changed (app/studio/ui_composer.h), and the output says in how many frames
 # only the canvas was. Each case is then run again with --redraw full (the whole UI every

@@ -1,4 +1,4 @@
-// Why a PRL localization went wrong (issue 6, triage): proposal miss, retrieval miss,
+// Why a PRL localization went wrong: proposal miss, retrieval miss,
 // refinement miss, and class miss, per query and counted over a set of queries.
 //
 // P+ = proposals j whose centre p_j lies inside the target box enlarged by 0.5 m along each

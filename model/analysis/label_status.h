@@ -1,4 +1,4 @@
-// The review status an annotator gives a QA record (issue 6, annotation), shared by the
+// The review status an annotator gives a QA record, shared by the
 // annotation store (app/studio/annotation) and the triage filter (model/analysis).
 #pragma once
 
