@@ -19,6 +19,15 @@ enum class TextSize { small, normal, large };
 // How a label's position relates to its text box.
 enum class Anchor { top_left, top, top_right, left, center, right, bottom_left, bottom, bottom_right };
 
+// Where the anchor sits in a text's box, as fractions of its width and height (top-left = 0, 0).
+// Every backend (GL, SVG, PDF) places text by this one rule.
+inline void anchor_fraction(Anchor a, float& fx, float& fy) {
+  fx = (a == Anchor::top || a == Anchor::center || a == Anchor::bottom) ? 0.5f
+     : (a == Anchor::top_right || a == Anchor::right || a == Anchor::bottom_right) ? 1.0f : 0.0f;
+  fy = (a == Anchor::left || a == Anchor::center || a == Anchor::right) ? 0.5f
+     : (a == Anchor::bottom_left || a == Anchor::bottom || a == Anchor::bottom_right) ? 1.0f : 0.0f;
+}
+
 // Points with one colour each: from `color` when non-empty, else `value` through
 // `scale`, else `uniform_color`. Sizes are pixel diameters.
 struct PointLayer {

@@ -84,17 +84,7 @@ class Painter {
     ImFont* f = fonts_.font(px);
     const ImVec2 sz = f->CalcTextSizeA(px, FLT_MAX, wrap, s.c_str(), s.c_str() + s.size());
     float fx = 0, fy = 0;
-    switch (anchor) {
-      case Anchor::top_left: break;
-      case Anchor::top: fx = 0.5f; break;
-      case Anchor::top_right: fx = 1; break;
-      case Anchor::left: fy = 0.5f; break;
-      case Anchor::center: fx = fy = 0.5f; break;
-      case Anchor::right: fx = 1; fy = 0.5f; break;
-      case Anchor::bottom_left: fy = 1; break;
-      case Anchor::bottom: fx = 0.5f; fy = 1; break;
-      case Anchor::bottom_right: fx = fy = 1; break;
-    }
+    anchor_fraction(anchor, fx, fy);
     const float x = std::round(pos[0] - fx * sz.x), y = std::round(pos[1] - fy * sz.y);
     if (background) {
       const float pad = std::max(2.0f, px * 0.18f);
