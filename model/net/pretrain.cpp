@@ -52,8 +52,15 @@ PretrainSummary pretrain_encoder(const NetConfig& cfg, std::vector<Scene>& scene
     for (size_t k = 0; k < order.size() && step < total; ++k) {
       Scene& sc = *usable[order[k]];
       const bool had = !sc.points.empty();
-      if (!had) load_points(sc);
-      auto labels = load_point_labels(sc, sc.points.size());
+      if (!load_points_or_skip(sc, log, "pretraining")) continue;
+      std::vector<unsigned char> labels;
+      try {
+        labels = load_point_labels(sc, sc.points.size());
+      } catch (const DataError& e) {  // a missing or short label file skips the scan like a damaged scan
+        log.line(std::string(e.what()) + " -> keyframe skipped (pretraining)");
+        if (!had) sc.points.clear();
+        continue;
+      }
       VoxelHierarchy h;
       auto in = scan_to_input(sc.points, cfg, &h);
       if (!had) sc.points.clear();

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <ctime>
+#include <exception>
+
+#include "model/dataset.h"
 
 namespace model::net {
 
@@ -36,6 +39,18 @@ void Logger::progress(const std::string& what, int64_t done, int64_t total, doub
     std::snprintf(buf, sizeof buf, "%s %lld/%lld %s %.2f/s ETA %d:%02d", what.c_str(), static_cast<long long>(done),
                   static_cast<long long>(total), detail.c_str(), rate, static_cast<int>(eta) / 60, static_cast<int>(eta) % 60);
   line(buf);
+}
+
+bool load_points_or_skip(Scene& scene, Logger& log, const std::string& what) {
+  if (!scene.points.empty()) return true;
+  try {
+    load_points(scene);
+    return true;
+  } catch (const std::exception& e) {  // DataError for damaged content, runtime_error for an unreadable file
+    scene.points.clear();
+    log.line(std::string(e.what()) + " -> keyframe skipped (" + what + ")");
+    return false;
+  }
 }
 
 }  // namespace model::net

@@ -6,6 +6,10 @@
 #include <fstream>
 #include <string>
 
+namespace model {
+struct Scene;
+}
+
 namespace model::net {
 
 // Linear warm-up over `warmup` steps, then cosine from 1 to 0 at `total`.
@@ -31,5 +35,10 @@ class Logger {
   std::ofstream file_;
   bool quiet_;
 };
+
+// Loads `scene`'s points for a training pass unless they are loaded. A scan that cannot be
+// read (gone, truncated, a NaN point) is logged as "<file>: <why> -> keyframe skipped (<what>)"
+// and gives false, so one damaged file skips its keyframe instead of ending the run (as in eval).
+bool load_points_or_skip(Scene& scene, Logger& log, const std::string& what);
 
 }  // namespace model::net

@@ -119,30 +119,42 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
     item.scene = it->second;
     item.questions.push_back(make_example(r, it->second, tok, cfg.variant));
   }
+  // Every scan is read once before the first step: a damaged one skips its keyframe. With a
+  // frozen encoder the same pass caches the scan's point tokens.
+  if (cfg.freeze_encoder)
+    for (auto& p : model->encoder_parameters()) p.set_requires_grad(false);
+  {
+    torch::NoGradGuard ng;
+    const auto tc = clock::now();
+    size_t done = 0, skipped = 0;
+    const size_t n = items.size();
+    for (auto it = items.begin(); it != items.end(); ++done) {
+      ScanItem& item = it->second;
+      Scene& sc = *item.scene;
+      const bool had = !sc.points.empty();
+      if (!load_points_or_skip(sc, log, std::to_string(item.questions.size()) + " training questions")) {
+        it = items.erase(it);
+        ++skipped;
+        continue;
+      }
+      if (cfg.freeze_encoder) {
+        auto in = scan_to_input(training_points(sc, opt.augment, cfg.seed, -1), cfg);
+        item.tokens = model->encoder->select_tokens(model->encoder->forward(in), in);
+      }
+      if (!had) { sc.points.clear(); sc.points.shrink_to_fit(); }
+      ++it;
+      if (cfg.freeze_encoder && ((done + 1) % 50 == 0 || done + 1 == n))
+        log.progress("caching point tokens (frozen encoder)", static_cast<int64_t>(done + 1), static_cast<int64_t>(n),
+                     std::chrono::duration<double>(clock::now() - tc).count(), "");
+    }
+    if (skipped) log.line(std::to_string(skipped) + " of " + std::to_string(n) + " scans could not be read and were skipped");
+  }
   std::vector<ScanItem*> scans;
   int nq = 0;
   for (auto& kv : items) { scans.push_back(&kv.second); nq += static_cast<int>(kv.second.questions.size()); }
-  if (scans.empty()) throw std::runtime_error("no QA records of split '" + opt.split + "' match a keyframe of the dataset");
+  if (scans.empty()) throw std::runtime_error("no QA records of split '" + opt.split + "' match a readable keyframe of the dataset");
   log.line("training " + std::string(variant_name(cfg.variant)) + " on " + std::to_string(nq) + " questions over " +
            std::to_string(scans.size()) + " scans" + (missing ? " (" + std::to_string(missing) + " records without a keyframe skipped)" : ""));
-
-  if (cfg.freeze_encoder) {
-    for (auto& p : model->encoder_parameters()) p.set_requires_grad(false);
-    torch::NoGradGuard ng;
-    auto tc = clock::now();
-    for (size_t i = 0; i < scans.size(); ++i) {
-      Scene& sc = *scans[i]->scene;
-      const bool had = !sc.points.empty();
-      if (!had) load_points(sc);
-      auto in = scan_to_input(training_points(sc, opt.augment, cfg.seed, -1), cfg);
-      auto out = model->encoder->forward(in);
-      scans[i]->tokens = model->encoder->select_tokens(out, in);
-      if (!had) { sc.points.clear(); sc.points.shrink_to_fit(); }
-      if ((i + 1) % 50 == 0 || i + 1 == scans.size())
-        log.progress("caching point tokens (frozen encoder)", static_cast<int64_t>(i + 1), static_cast<int64_t>(scans.size()),
-                     std::chrono::duration<double>(clock::now() - tc).count(), "");
-    }
-  }
 
   std::vector<torch::optim::OptimizerParamGroup> groups;
   groups.emplace_back(model->head_parameters(), std::make_unique<torch::optim::AdamWOptions>(cfg.lr_lm));
@@ -228,7 +240,7 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
       if (!cfg.freeze_encoder) {
         Scene& sc = *it.scene;
         const bool had = !sc.points.empty();
-        if (!had) load_points(sc);
+        if (!load_points_or_skip(sc, log, "step " + std::to_string(step))) continue;  // changed since the first pass
         auto in = scan_to_input(training_points(sc, opt.augment, cfg.seed, step), cfg);
         if (!had) sc.points.clear();
         tokens = model->encoder->select_tokens(model->encoder->forward(in), in);

@@ -137,4 +137,28 @@ TEST_F(TrainResume, RefusesAnotherTotalOtherDataAndAnotherBuild) {
   EXPECT_EQ(train(other_build).steps, kTotal);
 }
 
+// A scan that cannot be read at training time (here: truncated on disk) skips its keyframe with
+// a message naming the file; the run trains on the others instead of ending.
+TEST_F(TrainResume, UnreadableScanSkipsItsKeyframe) {
+  model::Scene& damaged = set_.scenes[3];
+  const std::string path = (dir_ / "damaged.pcd.bin").string();
+  std::ofstream(path, std::ios::binary) << "0123456789";  // 10 bytes: not a whole 20-byte point
+  damaged.points.clear();
+  damaged.scan_path = path;
+  int questions_of_damaged = 0;
+  for (const auto& r : set_.records) questions_of_damaged += r.sample_token == damaged.sample_token;
+  ASSERT_GT(questions_of_damaged, 0);
+
+  auto o = options("skip");
+  o.max_steps = 2;
+  const auto sum = train(o);
+  EXPECT_EQ(sum.steps, 2);
+  EXPECT_EQ(sum.scans, 9) << "the other 9 scans train";
+  std::ifstream log(o.out + ".log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find(path), std::string::npos) << text;
+  EXPECT_NE(text.find("keyframe skipped (" + std::to_string(questions_of_damaged) + " training questions)"),
+            std::string::npos) << text;
+}
+
 }  // namespace
