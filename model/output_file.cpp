@@ -106,7 +106,8 @@ void check_outputs(const std::vector<std::string>& outputs, const std::vector<st
   }
 }
 
-OutputFile::OutputFile(std::string path, const std::vector<std::string>& inputs) : path_(std::move(path)) {
+OutputFile::OutputFile(std::string path, const std::vector<std::string>& inputs, Durability durability)
+    : path_(std::move(path)), durability_(durability) {
   check_one(path_, stat_inputs(inputs));
   const std::string dir = folder_of(path_);
   const std::string base = fs::path(path_).filename().string();
@@ -122,7 +123,7 @@ OutputFile::OutputFile(std::string path, const std::vector<std::string>& inputs)
 OutputFile::~OutputFile() { discard(); }
 
 OutputFile::OutputFile(OutputFile&& o) noexcept
-    : path_(std::move(o.path_)), tmp_(std::move(o.tmp_)), fd_(o.fd_), written_(o.written_) {
+    : path_(std::move(o.path_)), tmp_(std::move(o.tmp_)), fd_(o.fd_), written_(o.written_), durability_(o.durability_) {
   o.fd_ = -1;
   o.tmp_.clear();
 }
@@ -134,6 +135,7 @@ OutputFile& OutputFile::operator=(OutputFile&& o) noexcept {
     tmp_ = std::move(o.tmp_);
     fd_ = o.fd_;
     written_ = o.written_;
+    durability_ = o.durability_;
     o.fd_ = -1;
     o.tmp_.clear();
   }
@@ -166,7 +168,7 @@ void OutputFile::write(const void* data, size_t bytes) {
 
 void OutputFile::close_checked() {
   if (fd_ < 0) throw OutputError(path_ + ": commit after the file was committed or discarded");
-  if (::fsync(fd_) != 0) {
+  if (durability_ == Durability::synced && ::fsync(fd_) != 0) {
     const int err = errno;
     discard();
     throw OutputError(sys_message(path_, "cannot flush to disk, nothing written", err));
@@ -181,6 +183,7 @@ void OutputFile::close_checked() {
 }
 
 void OutputFile::sync_folder() const {
+  if (durability_ == Durability::bulk) return;
   // The folder's fsync makes the rename itself durable; filesystems without it answer EINVAL.
   const std::string dir = folder_of(path_);
   const int dfd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);

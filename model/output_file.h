@@ -27,12 +27,19 @@ struct OutputError : std::runtime_error {
 // Call it before a long run so that a bad --out fails at once.
 void check_outputs(const std::vector<std::string>& outputs, const std::vector<std::string>& inputs);
 
+// How far commit() goes. `synced` (the default) fsyncs the file and its folder, so the new
+// content survives a power cut. `bulk` is for thousands of files that can be regenerated (the
+// simulator's scans, from their seed): every write and close is still checked and the rename is
+// still atomic for the program, but nothing waits for the disk.
+enum class Durability { synced, bulk };
+
 // A file being written. The temp file exists from construction to commit(); destroying an
 // uncommitted OutputFile removes it, so an exception between the two leaves nothing behind.
 class OutputFile {
  public:
   // Checks `path` against `inputs` (as check_outputs) and creates the temp file.
-  explicit OutputFile(std::string path, const std::vector<std::string>& inputs = {});
+  explicit OutputFile(std::string path, const std::vector<std::string>& inputs = {},
+                      Durability durability = Durability::synced);
   ~OutputFile();
   OutputFile(OutputFile&& other) noexcept;
   OutputFile& operator=(OutputFile&& other) noexcept;
@@ -60,6 +67,7 @@ class OutputFile {
   std::string tmp_;
   int fd_ = -1;
   size_t written_ = 0;
+  Durability durability_ = Durability::synced;
 };
 
 // One-shot form: the whole content at once.

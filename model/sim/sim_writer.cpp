@@ -2,13 +2,13 @@
 #include "model/sim/sim_writer.h"
 
 #include <cmath>
-#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <stdexcept>
 
+#include "model/output_file.h"
 #include "model/sim/sim_rng.h"
 
 namespace model {
@@ -20,11 +20,13 @@ namespace {
 
 json yaw_quaternion(double yaw) { return json::array({std::cos(yaw / 2), 0.0, 0.0, std::sin(yaw / 2)}); }
 
-void write_binary(const std::string& path, const void* data, size_t bytes) {
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) throw std::runtime_error("sim: cannot create " + path);
-  const size_t n = bytes ? std::fwrite(data, 1, bytes, f) : 0;
-  if (std::fclose(f) != 0 || n != bytes) throw std::runtime_error("sim: write failed for " + path);
+// Through the one output helper: a temp file renamed into place, every write checked, so an
+// interrupted or failing simulation never leaves a half-written scan under a final name. Scans
+// and labels are written `bulk` (no fsync: they are regenerated from the seed); tables synced.
+void write_binary(const std::string& path, const void* data, size_t bytes, Durability d = Durability::synced) {
+  OutputFile file(path, {}, d);
+  file.write(data, bytes);
+  file.commit();
 }
 
 // Rows are kept serialised (one JSON object per string) so a large dataset's tables stay
@@ -106,9 +108,10 @@ void SimWriter::add_frame(const SimWorld& w, const SimFrame& f) {
                         .dump());
   }
   static_assert(sizeof(LidarPoint) == 20, "LidarPoint must be 5 packed float32");
-  write_binary((fs::path(root_) / sc.lidar_path).string(), sc.points.data(), sc.points.size() * sizeof(LidarPoint));
+  write_binary((fs::path(root_) / sc.lidar_path).string(), sc.points.data(), sc.points.size() * sizeof(LidarPoint),
+               Durability::bulk);
   const std::string seg_name = std::string("lidarseg/") + kSimVersion + "/" + sd + "_lidarseg.bin";
-  write_binary((fs::path(root_) / seg_name).string(), f.labels.data(), f.labels.size());
+  write_binary((fs::path(root_) / seg_name).string(), f.labels.data(), f.labels.size(), Durability::bulk);
 
   const bool has_prev = fi > 0, has_next = fi + 1 < w.frames;
   t.scene_samples.push_back(sample);

@@ -119,6 +119,42 @@ TEST_F(OutputFileTest, AFailedWriteKeepsTheOldContentAndLeavesNothing) {
   EXPECT_TRUE(others({"out.bin"}).empty());
 }
 
+// `bulk` skips only the fsyncs: the content, the refusals and a failed write behave as `synced`.
+TEST_F(OutputFileTest, BulkDurabilityKeepsEveryCheckButTheDiskWait) {
+  put("scan.bin", "old");
+  {
+    model::OutputFile f(at("scan.bin"), {}, model::Durability::bulk);
+    f.write("new points");
+    EXPECT_EQ(get("scan.bin"), "old") << "nothing replaces the file before commit";
+    f.commit();
+  }
+  EXPECT_EQ(get("scan.bin"), "new points");
+  EXPECT_TRUE(others({"scan.bin"}).empty());
+  EXPECT_THROW(model::OutputFile(at("scan.bin"), {at("scan.bin")}, model::Durability::bulk), model::OutputError);
+  fs::create_directory(at("folder"));
+  EXPECT_THROW(model::OutputFile(at("folder"), {}, model::Durability::bulk), model::OutputError);
+
+  struct rlimit old{};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &old), 0);
+  auto prev = std::signal(SIGXFSZ, SIG_IGN);
+  struct rlimit small = old;
+  small.rlim_cur = 4096;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &small), 0);
+  bool failed = false;
+  try {
+    model::OutputFile f(at("scan.bin"), {}, model::Durability::bulk);
+    f.write(std::string(100000, 'x'));
+    f.commit();
+  } catch (const model::OutputError&) {
+    failed = true;
+  }
+  ::setrlimit(RLIMIT_FSIZE, &old);
+  std::signal(SIGXFSZ, prev);
+  EXPECT_TRUE(failed);
+  EXPECT_EQ(get("scan.bin"), "new points");
+  EXPECT_TRUE(others({"scan.bin", "folder"}).empty());
+}
+
 TEST_F(OutputFileTest, AnUncommittedStreamLeavesNothingAndACommittedOneReplaces) {
   {
     model::OutputFile f(at("traces.jsonl"));
