@@ -1,6 +1,8 @@
 // `spatiallidar eval`: the paper's tables for one checkpoint on QA records.
 #include <cstdio>
+#include <map>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -13,6 +15,27 @@
 #include "model/qa/generator.h"
 
 namespace app {
+
+namespace {
+
+// An empty split is the user's choice of flag, not a model failure: say which splits the file
+// holds before a model is loaded.
+void check_split_has_records(const std::vector<model::QaRecord>& records, const std::string& split,
+                             const std::string& qa_path) {
+  if (split == "all") {
+    if (records.empty()) throw std::runtime_error(qa_path + ": the file holds no QA records");
+    return;
+  }
+  std::map<std::string, int> per_split;
+  for (const auto& r : records) ++per_split[r.split];
+  if (per_split.count(split)) return;
+  std::string held;
+  for (const auto& [name, n] : per_split) held += (held.empty() ? "" : ", ") + std::to_string(n) + " " + name;
+  throw std::runtime_error(qa_path + ": no records of split '" + split + "' (the file holds " +
+                           (held.empty() ? std::string("none") : held) + "); pass --split all to evaluate every record");
+}
+
+}  // namespace
 
 int cmd_eval(int argc, char** argv) {
   Args a(argc, argv,
@@ -43,6 +66,8 @@ int cmd_eval(int argc, char** argv) {
   model::check_outputs(outputs, {qa_path, ckpt});  // before the model loads: a bad --out fails at once
   const int threads = static_cast<int>(a.get_int("threads", 0));
   if (threads > 0) setenv("OMP_NUM_THREADS", std::to_string(threads).c_str(), 1);
+  auto records = model::read_qa_jsonl(qa_path);
+  check_split_has_records(records, split, qa_path);
   auto session = model::InferenceSession::load(ckpt);
   const model::LoadOptions lo = dataset_options(a);
   auto ds = model::load_dataset(lo);
@@ -52,7 +77,6 @@ int cmd_eval(int argc, char** argv) {
   model::OutputFile report(out, inputs);
   std::optional<model::OutputFile> md;
   if (!md_path.empty()) md.emplace(md_path, inputs);
-  auto records = model::read_qa_jsonl(qa_path);
   model::EvalOptions opt;
   opt.split = split;
   opt.traces_path = traces_path;

@@ -106,7 +106,9 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
   rep.mean_query_ms = rep.queries ? sum_q / rep.queries : 0;
   rep.mean_encode_ms = rep.scans ? sum_e / rep.scans : 0;
   rep.peak_rss_mb = peak_rss_mb();
-  if (traces) traces->commit();
+  // A run that answered nothing fails in the caller: its traces file is not left behind (the
+  // uncommitted writer removes its temp file). A shard may be empty and still writes one.
+  if (traces && (rep.queries > 0 || opt.shard_count > 1)) traces->commit();
   return rep;
 }
 

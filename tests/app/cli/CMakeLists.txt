@@ -25,3 +25,7 @@ set_tests_properties(cli_render_vector PROPERTIES LABELS "cli" TIMEOUT 120)
 # example's local runner.
 add_test(NAME cli_shard COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/shard_test.sh $<TARGET_FILE:spatiallidar> ${sl_have_net})
 set_tests_properties(cli_shard PROPERTIES LABELS "cli" TIMEOUT 300)
+# A failed eval names what was wrong (an empty split, records of another dataroot) and leaves
+# no report or traces behind.
+add_test(NAME cli_eval_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_errors_test.sh $<TARGET_FILE:spatiallidar> ${sl_have_net})
+set_tests_properties(cli_eval_errors PROPERTIES LABELS "cli" TIMEOUT 300)
