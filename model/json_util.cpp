@@ -1,5 +1,6 @@
 #include "model/json_util.h"
 
+#include "model/input_file.h"
 #include "model/output_file.h"
 
 #include <cerrno>
@@ -11,8 +12,7 @@
 namespace model {
 
 std::vector<std::string> read_lines(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw std::runtime_error(path + ": is a folder, expected a file");
+  if (const std::string p = input_problem(path); !p.empty()) throw std::runtime_error(p);
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
   std::vector<std::string> lines;

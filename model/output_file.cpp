@@ -1,5 +1,7 @@
 #include "model/output_file.h"
 
+#include "model/input_file.h"
+
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
@@ -22,14 +24,6 @@ std::string sys_message(const std::string& path, const std::string& what, int er
   return path + ": " + what + " (" + std::strerror(err) + ")";
 }
 
-const char* kind_of(mode_t mode) {
-  if (S_ISDIR(mode)) return "a folder";
-  if (S_ISFIFO(mode)) return "a FIFO";
-  if (S_ISCHR(mode)) return "a character device";
-  if (S_ISBLK(mode)) return "a block device";
-  if (S_ISSOCK(mode)) return "a socket";
-  return "not a regular file";
-}
 
 std::string folder_of(const std::string& path) {
   const fs::path dir = fs::path(path).parent_path();
@@ -65,7 +59,7 @@ void check_one(const std::string& path, const InputFiles& inputs) {
     return;
   }
   if (!S_ISREG(out.st_mode))
-    throw OutputError(path + ": refusing to write the output over " + std::string(kind_of(out.st_mode)) +
+    throw OutputError(path + ": refusing to write the output over " + std::string(file_kind_name(out.st_mode)) +
                       " (expected a regular file or a new name)");
   const auto in = inputs.find({out.st_dev, out.st_ino});
   if (in != inputs.end() && in->second == path)
@@ -201,7 +195,7 @@ void OutputFile::commit() {
   struct stat s{};
   if (::stat(path_.c_str(), &s) == 0 && !S_ISREG(s.st_mode)) {
     discard();
-    throw OutputError(path_ + ": became " + std::string(kind_of(s.st_mode)) + " while being written; not replaced");
+    throw OutputError(path_ + ": became " + std::string(file_kind_name(s.st_mode)) + " while being written; not replaced");
   }
   if (::rename(tmp_.c_str(), path_.c_str()) != 0) {
     const int err = errno;

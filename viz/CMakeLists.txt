@@ -71,7 +71,8 @@ sl_warnings(sl_viz_headless)
 find_package(VTK COMPONENTS IOXML CommonCore CommonDataModel QUIET)
 if(VTK_FOUND)
   sl_add_module(sl_mod_vtp FILE libspatiallidar_vtp.so
-                SOURCES vtp_export.cpp vtp_module.cpp ${PROJECT_SOURCE_DIR}/model/output_file.cpp LIBS ${VTK_LIBRARIES})
+                SOURCES vtp_export.cpp vtp_module.cpp ${PROJECT_SOURCE_DIR}/model/output_file.cpp
+                        ${PROJECT_SOURCE_DIR}/model/input_file.cpp LIBS ${VTK_LIBRARIES})
   target_include_directories(sl_mod_vtp PRIVATE ${PROJECT_SOURCE_DIR})
   target_link_libraries(sl_mod_vtp PRIVATE Eigen3::Eigen)
   add_library(sl_viz_vtp STATIC vtp_loader.cpp)

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "model/input_file.h"
+
 namespace viz {
 namespace {
 
@@ -166,6 +168,7 @@ Recipe parse_recipe(const std::string& text, const std::string& where) {
 }
 
 Recipe read_recipe(const std::string& path) {
+  if (const std::string p = model::input_problem(path, "a recipe JSON file"); !p.empty()) throw std::runtime_error(p);
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot read the recipe");
   std::stringstream ss;

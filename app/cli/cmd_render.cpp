@@ -20,6 +20,7 @@
 #include "app/cli/commands.h"
 #include "app/cli/dataset_args.h"
 #include "model/dataset.h"
+#include "model/input_file.h"
 #include "model/output_file.h"
 #include "model/qa/generator.h"
 #include "model/qa_record.h"
@@ -83,6 +84,7 @@ viz::FigureFormat format_of(const std::string& path, const std::string& what) {
 }
 
 std::vector<std::pair<std::string, int>> read_ids(const std::string& path) {
+  if (const std::string p = model::input_problem(path, "an id list"); !p.empty()) throw std::runtime_error(p);
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path + ": cannot read the id list");
   std::vector<std::pair<std::string, int>> ids;

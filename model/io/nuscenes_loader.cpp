@@ -11,6 +11,7 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "model/input_file.h"
 #include "model/io/parsers.h"
 
 namespace model::io {
@@ -52,8 +53,7 @@ std::string find_version(const fs::path& root, const std::string& wanted) {
 template <class Row>
 void parse_file(const fs::path& p, void (*parser)(std::istream&, const std::string&, const std::function<void(Row&&)>&),
                 const std::function<void(Row&&)>& sink) {
-  std::error_code ec;
-  if (fs::is_directory(p, ec)) throw DataError(p.string() + ": is a folder, expected a JSON table");
+  if (const std::string problem = input_problem(p.string(), "a JSON table"); !problem.empty()) throw DataError(problem);
   std::ifstream in(p, std::ios::binary);
   if (!in) throw DataError(p.string() + ": cannot open table");
   parser(in, p.string(), sink);

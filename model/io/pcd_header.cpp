@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "model/input_file.h"
 #include "model/io/parsers.h"
 
 namespace model::io {
@@ -180,6 +181,7 @@ PcdHeader parse_pcd_header(std::string_view bytes, uint64_t file_size, const std
 }
 
 PcdHeader read_pcd_header(const std::string& path) {
+  if (const std::string p = input_problem(path, "a PCD file"); !p.empty()) throw DataError(p);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path + ": cannot open the scan");
   std::string head(kMaxHeaderBytes + 8, '\0');

@@ -7,13 +7,13 @@
 #include <sstream>
 
 #include "model/dataset.h"
+#include "model/input_file.h"
 #include "model/io/parsers.h"
 
 namespace model::io {
 
 std::string read_file(const std::string& path) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw DataError(path + ": is a folder, expected a file");
+  if (const std::string p = input_problem(path); !p.empty()) throw DataError(p);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path + ": cannot open file (" + std::strerror(errno) + ")");
   std::ostringstream os;

@@ -9,6 +9,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/input_file.h"
 #include "model/output_file.h"
 
 namespace model::net {
@@ -53,6 +54,7 @@ void save_checkpoint(const std::string& path, const Checkpoint& ck) {
 }
 
 Checkpoint read_checkpoint(const std::string& path) {
+  if (const std::string p = input_problem(path, "a checkpoint file"); !p.empty()) throw std::runtime_error(p);
   std::ifstream f(path, std::ios::binary);
   if (!f) throw std::runtime_error(path + ": cannot open checkpoint (missing file?)");
   std::stringstream ss;

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/input_file.h"
+
 namespace model {
 
 namespace {
@@ -215,6 +217,7 @@ NetConfig config_from_json(const std::string& text, const std::string& where) {
 NetConfig load_config(const std::string& name) {
   if (name == "default" || name.empty()) return default_config();
   if (name == "tiny") return tiny_config();
+  if (const std::string p = input_problem(name, "a JSON config file"); !p.empty()) throw std::runtime_error(p);
   std::ifstream in(name);
   if (!in) throw std::runtime_error(name + ": cannot open config file (expected 'default', 'tiny' or a JSON path)");
   std::stringstream ss;

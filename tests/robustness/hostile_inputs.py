@@ -237,6 +237,10 @@ def matrix(cli, shipped_ckpt, w):
     shutil.copytree(sim, dir_root)
     os.remove(os.path.join(dir_root, "v1.0-sim", "scene.json"))
     os.makedirs(os.path.join(dir_root, "v1.0-sim", "scene.json"))
+    dev_root = os.path.join(bad, "dev_sim")  # a table that is an endless device
+    shutil.copytree(sim, dev_root)
+    os.remove(os.path.join(dev_root, "v1.0-sim", "sample_data.json"))
+    os.symlink("/dev/zero", os.path.join(dev_root, "v1.0-sim", "sample_data.json"))
 
     before = checksums(inp)
     ev = ["eval", "--dataroot", sim, "--qa", qa, "--checkpoint", ckpt, "--split", "all", "--quiet"]
@@ -318,6 +322,16 @@ def matrix(cli, shipped_ckpt, w):
     case(k, "1e999 in QA", cli, ev[:4] + [qa_inf] + ev[5:] + ["--out", "i.json"], w, 1, ["inf.jsonl:3"])
     case(k, "a string where a QA number belongs", cli, ev[:4] + [qa_str] + ev[5:] + ["--out", "s.json"], w, 1,
          ["str.jsonl:1", "target.xy"])
+    # Inputs that never end: a device is refused by name before anything reads it.
+    case(k, "--qa /dev/zero", cli, ev[:4] + ["/dev/zero"] + ev[5:] + ["--out", "z.json"], w, 1,
+         ["/dev/zero", "character device"])
+    case(k, "--traces /dev/zero", cli, ["check-traces", "--traces", "/dev/zero"], w, 1, ["/dev/zero", "character device"])
+    case(k, "--checkpoint /dev/zero", cli, ev[:6] + ["/dev/zero"] + ev[7:] + ["--out", "c.json"], w, 1,
+         ["/dev/zero", "character device"])
+    case(k, "--recipe /dev/urandom", cli, ["render", "--dataroot", sim, "--recipe", "/dev/urandom", "--out", "u.png"],
+         w, 1, ["/dev/urandom", "character device"])
+    case(k, "a table that is /dev/zero", cli, ["info", "--dataroot", dev_root], w, 1,
+         ["sample_data.json", "character device"])
 
     after = checksums(inp)
     changed = sorted(p for p in set(before) | set(after) if before.get(p) != after.get(p))

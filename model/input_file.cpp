@@ -1,0 +1,25 @@
+// Input kinds: see input_file.h.
+#include "model/input_file.h"
+
+#include <sys/stat.h>
+
+namespace model {
+
+const char* file_kind_name(mode_t mode) {
+  if (S_ISDIR(mode)) return "a folder";
+  if (S_ISFIFO(mode)) return "a FIFO";
+  if (S_ISCHR(mode)) return "a character device";
+  if (S_ISBLK(mode)) return "a block device";
+  if (S_ISSOCK(mode)) return "a socket";
+  if (S_ISREG(mode)) return "a regular file";
+  return "not a regular file";
+}
+
+std::string input_problem(const std::string& path, const std::string& what) {
+  struct stat s{};
+  if (::stat(path.c_str(), &s) != 0) return "";
+  if (S_ISREG(s.st_mode) || S_ISFIFO(s.st_mode)) return "";
+  return path + ": is " + file_kind_name(s.st_mode) + ", expected " + what;
+}
+
+}  // namespace model
