@@ -111,6 +111,57 @@ BackendRequest parse_backend_request(const std::string& line, std::string* id_ou
   return r;
 }
 
+std::string format_backend_request(const BackendRequest& r) {
+  std::string line = "{\"id\":" + r.id + ",\"op\":" + json_quote(r.op);
+  if (r.op != "hello") {
+    line += ",\"sample\":{\"token\":" + json_quote(r.sample.token);
+    if (r.sample.inline_points) {
+      std::string bytes(r.sample.points.size() * sizeof(LidarPoint), '\0');
+      static_assert(sizeof(LidarPoint) == 5 * sizeof(float), "LidarPoint is 5 float32 fields");
+      if (!bytes.empty()) std::memcpy(bytes.data(), r.sample.points.data(), bytes.size());
+      line += ",\"points\":\"" + base64_encode(bytes) + "\",\"num_fields\":5";
+    } else {
+      line += ",\"lidar_path\":" + json_quote(r.sample.lidar_path);
+    }
+    line += "}";
+  }
+  if (r.op == "answer") {
+    line += ",\"question\":" + json_quote(r.question);
+    if (!r.qa_id.empty()) line += ",\"qa_id\":" + json_quote(r.qa_id);
+  }
+  return line + "}";
+}
+
+BackendReply parse_backend_reply(const std::string& line) {
+  json j;
+  try {
+    j = json::parse(line);
+  } catch (const json::exception& e) {
+    bad("reply", std::string("one JSON object per line (") + e.what() + ")");
+  }
+  if (!j.is_object()) bad("reply", std::string("a JSON object, got ") + j.type_name());
+  BackendReply r;
+  if (auto it = j.find("id"); it != j.end()) r.id = it->dump();
+  auto ok = j.find("ok");
+  if (ok == j.end() || !ok->is_boolean()) bad("ok", "true or false");
+  r.ok = ok->get<bool>();
+  if (!r.ok) {
+    r.error = get_string(j, "error", true);
+    return r;
+  }
+  r.name = get_string(j, "name", false);
+  r.variant = get_string(j, "variant", false);
+  if (auto it = j.find("protocol"); it != j.end()) {
+    if (!it->is_number_integer()) bad("protocol", "an integer");
+    r.protocol = it->get<int>();
+  }
+  if (auto it = j.find("trace"); it != j.end()) {
+    if (!it->is_object()) bad("trace", std::string("a trace record (an object), got ") + it->type_name());
+    r.trace_json = it->dump(-1, ' ', false, json::error_handler_t::replace);
+  }
+  return r;
+}
+
 std::string json_quote(const std::string& text) {
   return json(text).dump(-1, ' ', false, json::error_handler_t::replace);
 }

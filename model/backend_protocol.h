@@ -43,4 +43,24 @@ std::string json_quote(const std::string& text);
 std::string backend_ok(const std::string& id, const std::string& fields);
 std::string backend_error(const std::string& id, const std::string& message);
 
+// --- the client side: request lines out, reply lines in ---
+
+// One request line (no newline) that parse_backend_request reads back as `r`: hello takes only
+// the id; a sample goes by lidar_path, or inline as 5-field float32 rows when inline_points.
+std::string format_backend_request(const BackendRequest& r);
+
+struct BackendReply {
+  std::string id = "null";  // as JSON text
+  bool ok = false;
+  std::string error;         // ok == false: the backend's one-line message
+  std::string name, variant; // hello
+  int protocol = 0;          // hello; 0 when absent
+  std::string trace_json;    // answer: the `trace` object as one JSON line; "" when absent
+};
+
+// Parses one reply line. Throws std::runtime_error "field: expected ..." when the line is not a
+// JSON object with a boolean `ok` (and a string `error` when ok is false, an object `trace`
+// when present); the trace itself is checked by trace_from_json_line (model/trace.h).
+BackendReply parse_backend_reply(const std::string& line);
+
 }  // namespace model
