@@ -14,11 +14,15 @@ endif()
 
 add_library(sl_studio_core STATIC
   annotation_bridge.cpp
+  backend_client.cpp
   bev_panel.cpp
   bev_view.cpp
   canvas_tools.cpp
+  child_process.cpp
   frame_timer.cpp
   live_model.cpp
+  live_source.cpp
+  live_worker.cpp
   panel_annotate.cpp
   panel_canvas.cpp
   panel_files.cpp

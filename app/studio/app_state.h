@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "app/studio/bev_view.h"
-#include "app/studio/live_model.h"
+#include "app/studio/live_worker.h"
 #include "app/studio/point_colouring.h"
 #include "app/studio/recent_files.h"
 #include "app/studio/studio_args.h"
@@ -97,11 +97,11 @@ struct TriageState {
   bool error_range_active() const { return filter.error_range.has_value(); }
 };
 
-// One side of the comparison (A = 0, B = 1): its traces file, its checkpoint and the last
-// live answer of that checkpoint.
+// One side of the comparison (A = 0, B = 1): its traces file, its live source (a checkpoint or
+// a backend, on its worker thread) and the last live answer of that source.
 struct Side {
   TraceSet traces;
-  LiveModel model;
+  std::unique_ptr<LiveWorker> worker;  // null: nothing runs live on this side
   std::optional<model::Trace> live;  // last live answer (overrides the file's trace)
   std::string live_for;              // record id it answers ("" = a typed question)
   std::string error;
@@ -171,6 +171,7 @@ struct AppState {
   };
   std::vector<KeyPress> key_presses;
   int frame = 0;
+  bool quit_requested = false;  // Ctrl+Q: the window closes after this frame
 
   AppState();
   ~AppState();

@@ -216,7 +216,7 @@ void draw_one_canvas(AppState& s, int side, const ScreenRect& full) {
   std::vector<std::string> lines;
   if (s.live.compare) {
     const Side& sd = s.sides[side];
-    const std::string label = sd.model.loaded() ? sd.model.description() : sd.traces.path;
+    const std::string label = sd.worker ? sd.worker->description() : sd.traces.path;
     lines.push_back(std::string(side_name(side)) + ": " + (label.empty() ? "(nothing open)" : label));
   }
   if (!s.data.scene_error.empty()) lines.push_back(s.data.scene_error);

@@ -1,5 +1,6 @@
-// Live model: run checkpoint A (and B, for the comparison) on the selected record or on a
-// typed question; show the answer, the time taken and the words the vocabulary does not know.
+// Live model: run side A's checkpoint or backend (and B's, for the comparison) on the selected
+// record or on a typed question; show the answer, the time taken, the words the vocabulary
+// does not know, a job in progress, and for a backend its errors and a Restart button.
 // The canvas draws the returned trace's a_i, alpha and beta layers.
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -13,22 +14,40 @@ void draw_record_summary(AppState& s, bool with_trace);
 
 namespace {
 
+// ui-map names of side B's items end in "_b".
+std::string item_name(const char* base, int side) { return side == 0 ? base : std::string(base) + "_b"; }
+
 void side_result(AppState& s, int side) {
   const Side& sd = s.sides[side];
-  const LiveModel& m = sd.model;
   const auto& trace = sd.live;
   const auto& err = sd.error;
   const LiveAnswer& timing = sd.timing;
   const TraceSet& file = sd.traces;
-  ImGui::TextColored({0.0f, 0.45f, 0.70f, 1.0f}, "%s: %s", side_name(side),
-                     m.loaded() ? m.description().c_str() : (file.path.empty() ? "nothing open" : file.path.c_str()));
+  const std::string source = sd.worker ? sd.worker->description() : file.path.empty() ? "nothing open" : file.path;
+  ImGui::TextColored({0.0f, 0.45f, 0.70f, 1.0f}, "%s: %s", side_name(side), source.c_str());
+  s.ui_map.note_last_item(item_name("live_source", side), source);
+  if (sd.worker) {
+    const std::string busy = sd.worker->busy_text();
+    if (!busy.empty()) {
+      ImGui::TextDisabled("%s...", busy.c_str());
+      s.ui_map.note_last_item(item_name("live_busy", side), busy);
+    }
+    if (sd.worker->restartable()) {
+      ImGui::PushID(side);
+      if (ImGui::Button("Restart backend")) restart_backend_action(s, side);
+      ImGui::PopID();
+      s.ui_map.note_last_item(item_name("restart_backend", side));
+    }
+  }
   if (!err.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.8f, 0.2f, 0.0f, 1.0f));
     ImGui::TextWrapped("%s", err.c_str());
     ImGui::PopStyleColor();
+    s.ui_map.note_last_item(item_name("live_error", side), err);
   }
   if (trace) {
     ImGui::TextWrapped("answer: %s", trace->answer_text.c_str());
+    s.ui_map.note_last_item(item_name("live_answer", side), trace->answer_text);
     if (trace->pred_class) ImGui::Text("class: %s", trace->pred_class->c_str());
     if (trace->pred_xy) ImGui::Text("p^ = (%.2f, %.2f)%s", (*trace->pred_xy)[0], (*trace->pred_xy)[1],
                                     trace->fallback ? " (p~ kept)" : "");
@@ -47,22 +66,27 @@ void draw_live_panel(AppState& s, const ScreenRect& r) {
     return;
   }
   if (!LiveModel::built_with_network())
-    ImGui::TextColored({0.8f, 0.2f, 0.0f, 1.0f}, "Built without the network: traces files only.");
+    ImGui::TextColored({0.8f, 0.2f, 0.0f, 1.0f}, "Built without the network: traces files and --backend only.");
   draw_record_summary(s, false);
   ImGui::Separator();
-  if (ImGui::Button("Run on selected record")) {
+  const bool run = ImGui::Button("Run on selected record");
+  s.ui_map.note_last_item("run_live");
+  if (run) {
     for (int side = 0; side < kNumSides; ++side)
-      if (side == 0 || (s.live.compare && s.sides[side].model.loaded())) run_live(s, side, "");
+      if (side == 0 || (s.live.compare && s.sides[side].worker)) run_live(s, side, "");
   }
   ImGui::TextUnformatted("Ask about this scan:");
   ImGui::PushItemWidth(-1);
   const bool enter = ImGui::InputTextWithHint("##question", "What is in front of the car at (3.25, 10.00)?",
                                               &s.live.question, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::PopItemWidth();
-  if ((ImGui::Button("Ask") || enter) && !s.live.question.empty()) {
+  s.ui_map.note_last_item("question");
+  const bool ask = ImGui::Button("Ask");
+  s.ui_map.note_last_item("ask");
+  if ((ask || enter) && !s.live.question.empty()) {
     s.live.unknown_words.clear();
     for (int side = 0; side < kNumSides; ++side)
-      if (side == 0 || (s.live.compare && s.sides[side].model.loaded())) run_live(s, side, s.live.question);
+      if (side == 0 || (s.live.compare && s.sides[side].worker)) run_live(s, side, s.live.question);
   }
   if (!s.live.unknown_words.empty()) {
     std::string words;

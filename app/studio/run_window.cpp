@@ -100,6 +100,7 @@ int run_window(AppState& s) {
       }
       if (bench && static_cast<int>(times.size()) >= s.args.bench_frames) break;
       if (s.args.frames > 0 && frame + 1 >= s.args.frames) break;
+      if (s.quit_requested) break;
     }
     if (bench) {
       std::printf("window %dx%d, %zu points, %d sweep(s): %s\n", s.args.width, s.args.height,

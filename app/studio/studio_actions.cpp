@@ -55,7 +55,17 @@ void init_state(AppState& s, const StudioArgs& args) {
     if (!args.traces[side].empty()) log(open_traces_action(s, side, args.traces[side]));
   for (int side = 0; side < kNumSides; ++side)
     if (!args.checkpoint[side].empty()) log(open_checkpoint_action(s, side, args.checkpoint[side]));
-  s.live.compare = !args.traces[1].empty() || !args.checkpoint[1].empty();
+  // A backend says hello on its worker. The window does not wait for that; a screenshot and
+  // --live / --ask do (bounded by the backend's time limit), and log how it went.
+  const bool wait_backends = s.headless || args.live || !args.ask.empty();
+  for (int side = 0; side < kNumSides; ++side) {
+    if (args.backend[side].empty()) continue;
+    open_backend_action(s, side, args.backend[side]);
+    if (!wait_backends) continue;
+    wait_live(s, side);  // logs the hello's outcome
+    if (!s.sides[side].error.empty()) s.startup_failed = true;
+  }
+  s.live.compare = !args.traces[1].empty() || !args.checkpoint[1].empty() || !args.backend[1].empty();
   s.files.dataroot = args.dataroot;
   s.files.qa = args.qa;
   s.files.traces = args.traces;
@@ -75,8 +85,9 @@ void init_state(AppState& s, const StudioArgs& args) {
   // Words outside the vocabulary are an answer (named), not a failure; anything else fails.
   auto live = [&s](const std::string& question) {
     for (int side = 0; side < kNumSides; ++side) {
-      if (side > 0 && !s.sides[side].model.loaded()) break;
+      if (side > 0 && !s.sides[side].worker) break;
       run_live(s, side, question);
+      if (s.sides[side].worker) wait_live(s, side);
       s.startup_log.push_back(live_summary(s, side));
       if (!s.sides[side].error.empty() && s.live.unknown_words.empty()) s.startup_failed = true;
     }
@@ -152,7 +163,9 @@ bool open_checkpoint_action(AppState& s, int side, const std::string& path) {
   const bool ok = open_file(
       s, RecentKind::checkpoint, path,
       [&] {
-        s.sides[side].model.load(path);
+        LiveModel m;
+        m.load(path);
+        s.sides[side].worker = std::make_unique<LiveWorker>(make_checkpoint_source(std::move(m)));
         if (side > 0) s.live.compare = true;
       },
       [&] { return "loaded checkpoint " + path; });

@@ -16,6 +16,10 @@ bool open_dataroot_action(AppState& s, const std::string& path);
 bool open_qa_action(AppState& s, const std::string& path);
 bool open_traces_action(AppState& s, int side, const std::string& path);
 bool open_checkpoint_action(AppState& s, int side, const std::string& path);
+// Starts `command` as the side's backend (on its worker: the hello's outcome comes by poll_live).
+void open_backend_action(AppState& s, int side, const std::string& command);
+// Stops the side's backend and starts it again (the button in the Live panel).
+void restart_backend_action(AppState& s, int side);
 
 // The record selected (null when none) and the trace shown on `side` for it: the live
 // answer when it is for this record, else the trace file's.
@@ -34,8 +38,14 @@ void fit_view(AppState& s);
 void refresh_triage(AppState& s);
 void apply_triage_filter(AppState& s);
 
-// Runs the side's checkpoint on the selected record's question (question = "") or on `question`.
+// Queues the side's live source (checkpoint or backend) on the selected record's question
+// (question = "") or on `question`; the answer comes later, by poll_live.
 void run_live(AppState& s, int side, const std::string& question);
+// Takes what the live workers finished (each frame; never waits) into the sides' answers and
+// errors, and prints each outcome on stderr. True when anything came.
+bool poll_live(AppState& s);
+// Waits until the side's worker has nothing left to do and takes its results (start-up only).
+void wait_live(AppState& s, int side);
 // One line on side `side`'s last live run: the answer and what its trace holds (proposals with
 // alpha, N_ref with beta, point tokens with a_i) and the times, or the error and unknown words.
 std::string live_summary(const AppState& s, int side);

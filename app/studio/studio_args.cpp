@@ -12,6 +12,7 @@ namespace {
 constexpr const char* kUsage =
     "usage: spatiallidar-studio [--dataroot D] [--version V] [--qa qa.jsonl] [--checkpoint C]\n"
     "                           [--checkpoint-b C2] [--traces T] [--traces-b T2]\n"
+    "                           [--backend CMD] [--backend-b CMD2] [--backend-timeout S]\n"
     "                           [--select ID] [--layout triage|live|annotate] [--size WxH]\n"
     "                           [--colour height|intensity|a_i|beta]\n"
     "                           [--screenshot out.png] [--bench-frames N] [--bench-sweeps K]\n"
@@ -27,6 +28,11 @@ constexpr const char* kUsage =
     "  --live          run the checkpoint(s) on the selected record at start-up (as the Live\n"
     "                  panel's button does) and print the answer\n"
     "  --ask Q         ask the checkpoint(s) the question Q about the shown scan at start-up\n"
+    "  --backend CMD   run CMD (through /bin/sh -c) as side A's live model instead of a checkpoint:\n"
+    "                  a backend (docs/backend.md) started on the same dataroot, e.g.\n"
+    "                  --backend \"spatiallidar serve --checkpoint C --dataroot D\"\n"
+    "  --backend-timeout S  seconds a backend has for each request (default 30); then it is\n"
+    "                  stopped, and the Live panel's Restart backend starts it again\n"
     "  --ui-map FILE   write the rectangles of the main widgets as JSON (scripted GUI tests)\n"
     "  --redraw        full: draw the whole UI every frame; else only the canvas when nothing\n"
     "                  else changed, in a window that keeps its back buffer (preserved) or in\n"
@@ -68,7 +74,7 @@ StudioArgs parse_studio_args(int argc, char** argv) {
   s.help = args.help();
   if (s.help) return s;
   args.reject_unknown({"dataroot", "version", "qa", "checkpoint", "checkpoint-b", "traces", "traces-b",
-                       "screenshot", "select", "layout", "size", "bench-frames", "bench-sweeps", "frames", "ui-map", "colour", "redraw", "ask", "live", "layers"});
+                       "screenshot", "select", "layout", "size", "backend", "backend-b", "backend-timeout", "bench-frames", "bench-sweeps", "frames", "ui-map", "colour", "redraw", "ask", "live", "layers"});
   if (!args.positional().empty())
     throw UsageError("unexpected argument '" + args.positional().front() + "'");
   s.dataroot = args.get("dataroot", "");
@@ -76,6 +82,18 @@ StudioArgs parse_studio_args(int argc, char** argv) {
   s.qa = args.get("qa", "");
   s.checkpoint = {args.get("checkpoint", ""), args.get("checkpoint-b", "")};
   s.traces = {args.get("traces", ""), args.get("traces-b", "")};
+  s.backend = {args.get("backend", ""), args.get("backend-b", "")};
+  for (int side = 0; side < 2; ++side) {
+    const char* flag = side == 0 ? "backend" : "backend-b";
+    if (args.has(flag) && s.backend[side].find_first_not_of(" \t") == std::string::npos)
+      throw UsageError(std::string("--") + flag + ": expected a command");
+    if (!s.backend[side].empty() && !s.checkpoint[side].empty())
+      throw UsageError(std::string("--") + flag + " and --checkpoint" + (side ? "-b" : "") +
+                       ": one live model per side, got both");
+  }
+  s.backend_timeout = args.get_double("backend-timeout", 30);
+  if (!(s.backend_timeout > 0 && s.backend_timeout <= 86400))
+    throw UsageError("--backend-timeout: expected seconds in (0, 86400]");
   s.screenshot = args.get("screenshot", "");
   s.select = args.get("select", "");
   s.layout = layout_from_name(args.get("layout", "triage"));

@@ -20,6 +20,8 @@ constexpr const char* kLayerKeys[7] = {"points", "boxes", "proposals", "n_ref", 
 struct StudioArgs {
   std::string dataroot, version, qa;
   std::array<std::string, 2> checkpoint, traces;  // side A (--checkpoint, --traces) and B (--checkpoint-b, ...)
+  std::array<std::string, 2> backend;             // a backend command per side (--backend, --backend-b)
+  double backend_timeout = 30;                    // s, per backend request
   std::string screenshot;  // non-empty: render one frame headless to this PNG and exit
   std::string select;      // QA id to select at start
   Layout layout = Layout::triage;

@@ -1,6 +1,8 @@
-// The live model: a side's checkpoint answers the selected record or a typed question, and the
-// one-line summary of its last answer printed at start-up.
+// The live model: a side's source (checkpoint or backend, on its worker thread) answers the
+// selected record or a typed question; results are taken in once a frame, and the one-line
+// summary of the last answer is printed.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <exception>
 
@@ -8,36 +10,92 @@
 
 namespace app {
 
+namespace {
+
+// What a finished job changes: the side's answer or error, the status line.
+void apply_live_result(AppState& s, int side, LiveResult r) {
+  Side& sd = s.sides[side];
+  if (r.kind != LiveJobKind::answer) {
+    sd.error = r.error;
+    s.status = r.error.empty() ? std::string("live ") + side_name(side) + ": " + r.description + " ready" : r.error;
+    return;
+  }
+  sd.error = r.error;
+  s.live.unknown_words = r.unknown_words;
+  if (!r.answer) return;
+  sd.live = std::move(r.answer->trace);
+  sd.live_for = r.for_id;
+  sd.timing = std::move(*r.answer);
+  sd.timing.trace = model::Trace{};
+  s.triage.dirty = true;
+}
+
+}  // namespace
+
+void open_backend_action(AppState& s, int side, const std::string& command) {
+  Side& sd = s.sides[side];
+  sd.error.clear();
+  BackendOptions o;
+  o.command = command;
+  o.timeout = std::chrono::milliseconds(static_cast<long long>(s.args.backend_timeout * 1000.0 + 0.5));
+  sd.worker = std::make_unique<LiveWorker>(make_backend_source(std::move(o)));
+  LiveJob start;
+  start.kind = LiveJobKind::start;
+  sd.worker->submit(std::move(start));
+  if (side > 0) s.live.compare = true;
+  s.status = std::string("live ") + side_name(side) + ": starting " + sd.worker->description();
+}
+
+void restart_backend_action(AppState& s, int side) {
+  Side& sd = s.sides[side];
+  if (!sd.worker || !sd.worker->restartable()) return;
+  sd.worker->restart();
+  sd.error.clear();
+  s.status = std::string("live ") + side_name(side) + ": restarting " + sd.worker->description();
+}
+
 void run_live(AppState& s, int side, const std::string& question) {
   Side& sd = s.sides[side];
-  LiveModel& m = sd.model;
-  std::string& err = sd.error;
-  auto& out = sd.live;
-  auto& out_for = sd.live_for;
-  auto& timing = sd.timing;
-  err.clear();
+  sd.error.clear();
   const model::QaRecord* r = selected_record(s);
   const std::string q = question.empty() ? (r ? r->question : std::string()) : question;
   if (q.empty()) {
-    err = "select a record or type a question";
+    sd.error = "select a record or type a question";
     return;
   }
-  if (!m.loaded()) {
-    err = "no checkpoint loaded on this side (Open... > checkpoint)";
+  if (!sd.worker) {
+    sd.error = "nothing runs live on this side (Open... > checkpoint, or --backend CMD)";
     return;
   }
-  try {
-    LiveAnswer a = m.answer(s.data.scene, q, question.empty() && r ? r->id : std::string());
-    out = std::move(a.trace);
-    out_for = question.empty() && r ? r->id : std::string();
-    timing = a;
-    timing.trace = model::Trace{};
-    s.triage.dirty = true;
-  } catch (const LiveError& e) {
-    err = e.what();
-    s.live.unknown_words = e.unknown_words;
-  } catch (const std::exception& e) {
-    err = e.what();
+  LiveJob job;
+  job.kind = LiveJobKind::answer;
+  job.scene = s.data.scene;
+  job.question = q;
+  job.qa_id = question.empty() && r ? r->id : std::string();
+  job.for_id = job.qa_id;
+  sd.worker->submit(std::move(job));
+}
+
+bool poll_live(AppState& s) {
+  bool any = false;
+  for (int side = 0; side < kNumSides; ++side) {
+    if (!s.sides[side].worker) continue;
+    while (auto r = s.sides[side].worker->poll()) {
+      const bool answer = r->kind == LiveJobKind::answer;
+      apply_live_result(s, side, std::move(*r));
+      std::fprintf(stderr, "%s\n", answer ? live_summary(s, side).c_str() : s.status.c_str());
+      any = true;
+    }
+  }
+  return any;
+}
+
+void wait_live(AppState& s, int side) {
+  if (!s.sides[side].worker) return;
+  while (auto r = s.sides[side].worker->wait()) {
+    const bool answer = r->kind == LiveJobKind::answer;
+    apply_live_result(s, side, std::move(*r));
+    if (!answer) s.startup_log.push_back(s.status);
   }
 }
 

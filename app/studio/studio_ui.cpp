@@ -51,6 +51,7 @@ void handle_keys(AppState& s) {
   for (const auto& k : presses) {
     if (k.ctrl) {
       if (k.key == 'Z') k.shift ? redo_action(s) : undo_action(s);
+      if (k.key == 'Q') s.quit_requested = true;
       continue;
     }
     if (k.key == 'J') select_relative(s, +1);
@@ -81,6 +82,7 @@ void draw_frame(AppState& s, float width, float height) {
   s.ui_map.clear();
   s.canvas_draw_list = nullptr;
   if (!s.headless) handle_keys(s);
+  poll_live(s);
   if (s.triage.dirty) refresh_triage(s);
   const UiLayout l = compute_layout(s.layout, width, height);
   draw_toolbar(s, l.toolbar);
