@@ -20,6 +20,12 @@ target_link_libraries(studio_fixture PRIVATE sl_model sl_cli_args)
 target_compile_definitions(studio_fixture PRIVATE SL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 sl_warnings(studio_fixture)
 
+# The backend client against `spatiallidar serve` and the hostile backends in backends/.
+sl_add_test(NAME test_backend_client SOURCES test_backend_client.cpp LIBS sl_studio_core LABELS app)
+target_compile_definitions(test_backend_client PRIVATE SL_CLI_BIN="$<TARGET_FILE:spatiallidar>"
+                           SL_FIXTURE_BIN="$<TARGET_FILE:studio_fixture>")
+add_dependencies(test_backend_client spatiallidar studio_fixture)
+
 # Scripted tests of the real program (Python 3 + ImageMagick; the GUI test also Xvfb + xdotool).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
@@ -39,4 +45,18 @@ if(Python3_FOUND)
                    --studio $<TARGET_FILE:spatiallidar-studio> --fixture $<TARGET_FILE:studio_fixture>
                    --checkpoint ${PROJECT_SOURCE_DIR}/assets/model/spatiallidar_lm.ckpt --out ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(studio_live_checkpoint PROPERTIES LABELS "gui" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # --backend "spatiallidar serve ..." draws what --checkpoint draws; skipped (77) without libtorch.
+  add_test(NAME studio_backend_screenshot
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/backend_screenshot_test.py
+                   --studio $<TARGET_FILE:spatiallidar-studio> --cli $<TARGET_FILE:spatiallidar>
+                   --fixture $<TARGET_FILE:studio_fixture>
+                   --checkpoint ${PROJECT_SOURCE_DIR}/assets/model/spatiallidar_lm.ckpt --out ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(studio_backend_screenshot PROPERTIES LABELS "gui" SKIP_RETURN_CODE 77 TIMEOUT 600)
+  # The window with a crashing, a hanging and a garbage-writing backend (skipped, 77, without
+  # Xvfb or xdotool): it stays responsive, names the failure, restarts the backend, quits.
+  add_test(NAME studio_gui_backend_hostile
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/backend_gui_test.py
+                   --studio $<TARGET_FILE:spatiallidar-studio> --fixture $<TARGET_FILE:studio_fixture>
+                   --keep ${CMAKE_CURRENT_BINARY_DIR}/backend_gui_test)
+  set_tests_properties(studio_gui_backend_hostile PROPERTIES LABELS "gui" SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()

@@ -16,7 +16,7 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from studio_test_util import Image, make_fixture, viridis_dark  # noqa: E402
+from studio_test_util import Image, free_display, make_fixture, ui_items, viridis_dark, wait_for  # noqa: E402
 
 FAILURES = []
 
@@ -27,22 +27,6 @@ def check(cond, what):
         FAILURES.append(what)
 
 
-def free_display():
-    for n in range(99, 160):
-        if not os.path.exists("/tmp/.X11-unix/X%d" % n) and not os.path.exists("/tmp/.X%d-lock" % n):
-            return n
-    raise RuntimeError("no free X display between :99 and :159")
-
-
-def wait_for(pred, timeout, what):
-    end = time.time() + timeout
-    while time.time() < end:
-        if pred():
-            return
-        time.sleep(0.1)
-    raise RuntimeError("timed out waiting for " + what)
-
-
 class Studio:
     def __init__(self, binary, args, env, log):
         self.log = open(log, "w")
@@ -50,11 +34,6 @@ class Studio:
 
     def alive(self):
         return self.proc.poll() is None
-
-
-def ui_items(path):
-    with open(path) as f:
-        return json.load(f)["items"]
 
 
 def journal(path):

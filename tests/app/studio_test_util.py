@@ -1,6 +1,9 @@
-"""Helpers shared by the studio's scripted tests: the fixture, images through ImageMagick, pixels."""
+"""Helpers shared by the studio's scripted tests: the fixture, images through ImageMagick, pixels,
+and for the tests under Xvfb a free display, waiting and the --ui-map file."""
+import json
 import os
 import subprocess
+import time
 
 
 def make_fixture(fixture_bin, out_dir, scenes=2, frames=2, seed=7):
@@ -52,3 +55,25 @@ def write_diff(a, b, path, tol):
                 out += bytes(v // 3 + 170 for v in pa)
     with open(path, "wb") as f:
         f.write(b"P6\n%d %d\n255\n" % (a.w, a.h) + bytes(out))
+
+
+def free_display():
+    for n in range(99, 160):
+        if not os.path.exists("/tmp/.X11-unix/X%d" % n) and not os.path.exists("/tmp/.X%d-lock" % n):
+            return n
+    raise RuntimeError("no free X display between :99 and :159")
+
+
+def wait_for(pred, timeout, what):
+    end = time.time() + timeout
+    while time.time() < end:
+        if pred():
+            return
+        time.sleep(0.1)
+    raise RuntimeError("timed out waiting for " + what)
+
+
+def ui_items(path):
+    """The widgets of the studio's last --ui-map write (written through a rename: never half a file)."""
+    with open(path) as f:
+        return json.load(f)["items"]
