@@ -13,6 +13,10 @@ s_j is minus the distance in metres (-50 where the direction does not hold), alp
 softmax(s / 0.5), and p^ the a-weighted mean of the tokens within r_agg of p_j*.
 
 usage: geometric_baseline.py --dataroot D --qa qa.jsonl --out traces.jsonl [--split val] [--limit N]
+       geometric_baseline.py --dataroot D --serve
+With --serve it is a live backend (docs/backend.md) on stdin/stdout, e.g. for the studio:
+  spatiallidar-studio --dataroot D --qa Q --layout live \
+      --backend "python3 examples/geometric_baseline.py --dataroot D --serve"
 """
 
 import argparse
@@ -160,14 +164,44 @@ def answer(scan, rec, model="geometric_baseline"):
     return out, lm_ms
 
 
+def serve(dataroot):
+    """The backend protocol: each answer is one self-contained trace record of the sample's scan."""
+    scans = {}
+
+    def scan_of(sample):
+        token = sample["token"]
+        if token not in scans:
+            if "lidar_path" not in sample:
+                raise ValueError("sample.lidar_path: this backend reads the scan from --dataroot")
+            t0 = time.perf_counter()
+            scans.clear()  # one scan at a time, as the protocol's encode means
+            scans[token] = (Scan(token, os.path.join(dataroot, sample["lidar_path"])), (time.perf_counter() - t0) * 1e3)
+        return scans[token]
+
+    def answer_fn(sample, question, qa_id):
+        scan, enc_ms = scan_of(sample)
+        out, lm_ms = answer(scan, {"question": question})
+        if "s" in out:  # PRL ran: the proposals with their scores
+            out.update(proposals_o=scan.o, proposals_p=scan.p, members=scan.members)
+        return st.record(qa_id, sample_token=scan.token, tokens_c=scan.c, tokens_a=scan.a, prl=(R_AGG, R_NMS, M),
+                         timing_ms={"encoder": enc_ms, "lm": lm_ms}, **out)
+
+    st.serve(answer_fn, name="geometric_baseline", variant="geometric", encode_fn=scan_of)
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--dataroot", required=True)
-    ap.add_argument("--qa", required=True)
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--qa")
+    ap.add_argument("--out")
     ap.add_argument("--split", default="all", choices=["train", "val", "all"])
     ap.add_argument("--limit", type=int, default=0)
+    ap.add_argument("--serve", action="store_true", help="answer backend-protocol requests on stdin/stdout")
     args = ap.parse_args()
+    if args.serve:
+        return serve(args.dataroot)
+    if not args.qa or not args.out:
+        ap.error("--qa and --out are required (or --serve)")
     records = []
     with open(args.qa, encoding="utf-8") as f:
         for line in f:

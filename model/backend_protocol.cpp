@@ -136,8 +136,8 @@ BackendReply parse_backend_reply(const std::string& line) {
   json j;
   try {
     j = json::parse(line);
-  } catch (const json::exception& e) {
-    bad("reply", std::string("one JSON object per line (") + e.what() + ")");
+  } catch (const json::parse_error& e) {
+    bad("reply", "one JSON object per line, not JSON from byte " + std::to_string(e.byte));
   }
   if (!j.is_object()) bad("reply", std::string("a JSON object, got ") + j.type_name());
   BackendReply r;

@@ -24,7 +24,9 @@ void side_result(AppState& s, int side) {
   const LiveAnswer& timing = sd.timing;
   const TraceSet& file = sd.traces;
   const std::string source = sd.worker ? sd.worker->description() : file.path.empty() ? "nothing open" : file.path;
-  ImGui::TextColored({0.0f, 0.45f, 0.70f, 1.0f}, "%s: %s", side_name(side), source.c_str());
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.0f, 0.45f, 0.70f, 1.0f));
+  ImGui::TextWrapped("%s: %s", side_name(side), source.c_str());  // a backend's command can be long
+  ImGui::PopStyleColor();
   s.ui_map.note_last_item(item_name("live_source", side), source);
   if (sd.worker) {
     const std::string busy = sd.worker->busy_text();

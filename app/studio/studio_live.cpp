@@ -22,6 +22,7 @@ void apply_live_result(AppState& s, int side, LiveResult r) {
   }
   sd.error = r.error;
   s.live.unknown_words = r.unknown_words;
+  if (!r.error.empty()) s.status = std::string("live ") + side_name(side) + ": " + r.error;
   if (!r.answer) return;
   sd.live = std::move(r.answer->trace);
   sd.live_for = r.for_id;
