@@ -160,7 +160,7 @@ struct AppState {
   std::unique_ptr<AnnotationBridge> labels;
   std::string status;      // one line in the toolbar: last action or error
   std::vector<std::string> startup_log;  // what init_state opened, one line each
-  bool startup_failed = false;           // a file named on the command line could not be opened
+  bool startup_failed = false;           // a file, backend or live answer asked for on the command line failed
   bool headless = false;
   UiMap ui_map;            // widget rectangles of this frame (--ui-map)
   // Key presses queued by the window's key callback: ImGui 1.86 samples key state once per

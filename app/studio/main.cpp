@@ -29,7 +29,7 @@ int main(int argc, char** argv) {
     // A window shows what failed and lets the user open another file; a screenshot of it would
     // pass for a good render, so the headless path stops.
     if (state.headless && state.startup_failed) {
-      std::fprintf(stderr, "spatiallidar-studio: not writing %s: a file given on the command line could not be opened\n",
+      std::fprintf(stderr, "spatiallidar-studio: not writing %s: what the command line asked for failed (above)\n",
                    args.screenshot.c_str());
       return 1;
     }

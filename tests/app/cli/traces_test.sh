@@ -3,7 +3,7 @@
 #  - eval's traces (scan blocks) pass check-traces and the JSON Schema, and `score` on them
 #    gives eval's report number for number (when the network is built);
 #  - the Python geometric baseline (examples/) writes traces that pass check-traces, score and
-#    render;
+#    render, and as a live backend (--serve) answers as its traces file does;
 #  - each malformed case is reported as file:line: field: expected, with exit 1.
 set -u
 BIN=$1
@@ -106,6 +106,27 @@ fi
 out=$("$BIN" check-traces --traces "$dir/geo.jsonl" --qa "$dir/qa.jsonl" --dataroot "$dir/sim") ||
   fail "check-traces on the baseline's traces: $out"
 [[ $have_jsonschema -eq 1 ]] && schema_check "$dir/geo.jsonl"
+# The same baseline as a live backend (--serve) answers each question as its traces file does.
+"$PY" - "$PY" "$SRC/examples/geometric_baseline.py" "$dir/sim" "$dir/qa.jsonl" "$dir/geo.jsonl" <<'EOF' ||
+import json, subprocess, sys
+py, script, root, qa, traces = sys.argv[1:6]
+recs = list(map(json.loads, open(qa)))
+batch = {t["qa_id"]: t for t in map(json.loads, open(traces)) if t.get("kind") != "scan"}
+reqs = [{"id": 0, "op": "hello"}] + [
+    {"id": k + 1, "op": "answer", "sample": {"token": r["sample_token"], "lidar_path": r["lidar_path"]},
+     "question": r["question"], "qa_id": r["id"]} for k, r in enumerate(recs)]
+out = subprocess.run([py, script, "--dataroot", root, "--serve"], input="".join(json.dumps(q) + "\n" for q in reqs),
+                     capture_output=True, text=True, timeout=240).stdout.splitlines()
+rep = [json.loads(l) for l in out]
+assert len(rep) == len(reqs) and rep[0]["name"] == "geometric_baseline", out[:2]
+for r, q, got in zip(recs, reqs[1:], rep[1:]):
+    assert got["ok"] and got["id"] == q["id"], got
+    t, b = got["trace"], batch[r["id"]]
+    for f in ("answer_text", "pred_class", "pred_xy", "j_star", "p_coarse"):
+        assert t[f] == b[f], (r["id"], f, t[f], b[f])
+print("geometric_baseline --serve == its traces file on", len(recs), "questions")
+EOF
+  fail "the baseline as a backend (--serve)"
 "$BIN" score --traces "$dir/geo.jsonl" --qa "$dir/qa.jsonl" --dataroot "$dir/sim" --out "$dir/geo_score.json" \
   >/dev/null || fail "score on the baseline's traces exited $?"
 "$PY" - "$dir/geo_score.json" "$dir/qa.jsonl" "$dir/geo.jsonl" <<'EOF' || fail "the baseline's score"
