@@ -112,10 +112,9 @@ model::BackendReply BackendClient::request(model::BackendRequest r) {
   const auto deadline = ChildProcess::Clock::now() + options_.timeout;
   const std::string limit = seconds_text(options_.timeout);
   switch (child_->write_line(model::format_backend_request(r), deadline)) {
-    case Io::ok: break;
     case Io::timeout: fail_and_stop(label_ + " did not read the " + op + " request within " + limit + "; it was stopped");
     case Io::interrupted: fail_and_stop(label_ + " was stopped during " + op);
-    default: fail_and_stop(exit_text(op));
+    default: break;  // closed: what it wrote before it went is still to be read, then EOF says why
   }
   std::string line;
   for (;;) {
