@@ -1,8 +1,5 @@
 // `spatiallidar qa`: SpatialLiDAR-QA records (SPEC-QA) for every keyframe of a dataroot,
 // written as JSONL only once the whole run has succeeded, plus Table I-style statistics.
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <string>
@@ -11,6 +8,7 @@
 #include "app/cli/commands.h"
 #include "model/dataset.h"
 #include "model/output_file.h"
+#include "model/progress.h"
 #include "model/qa/generator.h"
 #include "model/qa_record.h"
 
@@ -46,30 +44,6 @@ const char* kUsage =
     "  --no-balance                    keep every maneuver record (breaks SPEC-QA balance)\n"
     "  --all-items                     every valid item of every task (dense training QA; the\n"
     "                                  maneuver balance still applies unless --no-balance)\n";
-
-// "[#####.....] 120/500 keyframes  812/s  ETA 0:03" on stderr, redrawn in place.
-class ProgressBar {
- public:
-  void update(size_t done, size_t total) {
-    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double rate = secs > 0 ? done / secs : 0.0;
-    const int width = 30;
-    const int fill = total ? static_cast<int>(width * done / total) : width;
-    std::string bar(fill, '#');
-    bar.resize(width, '.');
-    char eta[32] = "--:--";
-    if (rate > 0) {
-      const long left = static_cast<long>((total - done) / rate + 0.5);
-      std::snprintf(eta, sizeof eta, "%ld:%02ld", left / 60, left % 60);
-    }
-    std::fprintf(stderr, "\r[%s] %zu/%zu keyframes  %.0f/s  ETA %s ", bar.c_str(), done, total, rate, eta);
-    std::fflush(stderr);
-  }
-  void finish() { std::fprintf(stderr, "\n"); }
-
- private:
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
 
 int cap(const Args& a, const char* flag, long fallback, long max) {
   const long v = a.get_int(flag, fallback);
@@ -152,11 +126,10 @@ int cmd_qa(int argc, char** argv) {
   }
   if (ds.keyframes.empty()) throw model::DataError(load.dataroot + ": no usable keyframe to generate QA from");
 
-  ProgressBar bar;
-  const bool tty = ::isatty(STDERR_FILENO);
-  if (tty) run.progress = [&](size_t done, size_t total) { bar.update(done, total); };
+  model::Progress progress("qa", static_cast<int64_t>(ds.keyframes.size()), "keyframes");
+  if (progress.enabled()) run.progress = [&](size_t done, size_t) { progress.update(static_cast<int64_t>(done)); };
   const model::QaResult res = model::generate_qa(ds.keyframes, run);
-  if (tty) bar.finish();
+  progress.finish();
 
   // A run is complete with all its files or not at all: each is written to its temp file
   // first, and only then are they renamed into place.

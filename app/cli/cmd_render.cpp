@@ -22,6 +22,7 @@
 #include "model/dataset.h"
 #include "model/input_file.h"
 #include "model/output_file.h"
+#include "model/progress.h"
 #include "model/qa/generator.h"
 #include "model/qa_record.h"
 #include "model/trace.h"
@@ -336,7 +337,9 @@ void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz
                  PhaseTimer& phase) {
   const viz::FigureOptions& opt = recipe.options;
   const std::string kind_name = viz::figure_kind_name(recipe.kind);
-  std::atomic<size_t> next{0};
+  std::atomic<size_t> next{0}, drawn{0};
+  model::Progress progress("render", static_cast<int64_t>(jobs.size()), "figures",
+                           jobs.size() > 1 && model::Progress::stderr_is_terminal());
   std::mutex err_mu;
   std::string first_error;
   auto worker = [&]() {
@@ -364,6 +367,7 @@ void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz
         if (j.format != viz::FigureFormat::png) {
           viz::write_vector_figure(j.out, fig, j.format);
           phase("write vector figure");
+          progress.update(static_cast<int64_t>(++drawn));
           continue;
         }
         if (!r) {
@@ -374,6 +378,7 @@ void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz
         phase("render + read pixels");
         viz::write_png(j.out, img);
         phase("write png");
+        progress.update(static_cast<int64_t>(++drawn));
       }
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lk(err_mu);
@@ -387,6 +392,7 @@ void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz
     for (int k = 0; k < n_threads; ++k) pool.emplace_back(worker);
     for (auto& t : pool) t.join();
   }
+  progress.finish();
   if (!first_error.empty()) throw std::runtime_error(first_error);
 }
 

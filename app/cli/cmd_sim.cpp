@@ -1,11 +1,11 @@
 // `spatiallidar sim`: writes a simulated nuScenes-layout dataroot (v1.0-sim).
-#include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <string>
-#include <unistd.h>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "model/progress.h"
 #include "model/sim/simulator.h"
 
 namespace app {
@@ -49,18 +49,10 @@ int cmd_sim(int argc, char** argv) {
   o.force = args.has("force");
   if (o.scenes <= 0 || o.frames <= 0) throw UsageError("--scenes and --frames must be positive");
   if (!(o.val_fraction >= 0 && o.val_fraction <= 1)) throw UsageError("--val-fraction must be in [0, 1]");
-  const bool quiet = args.has("quiet");
-  const bool tty = isatty(2);
-  const auto t0 = std::chrono::steady_clock::now();
-  auto progress = [&](int done, int total) {
-    if (quiet) return;
-    if (!tty && done != total && done % 100 != 0) return;
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::fprintf(stderr, "%ssim: %d/%d keyframes, %.1f keyframes/s%s", tty ? "\r" : "", done, total,
-                 s > 0 ? done / s : 0.0, tty && done != total ? "" : "\n");
-    std::fflush(stderr);
-  };
-  const model::SimSummary sum = model::simulate_dataset(o, progress);
+  model::Progress bar("sim", int64_t{o.scenes} * o.frames, "keyframes",
+                      !args.has("quiet") && model::Progress::stderr_is_terminal());
+  const model::SimSummary sum = model::simulate_dataset(o, [&](int done, int) { bar.update(done); });
+  bar.finish();
   std::printf("wrote %s: %d scenes (%zu train, %zu val), %d keyframes, %d boxes, %.0f points per scan\n",
               o.out_dir.c_str(), sum.scenes, sum.train.size(), sum.val.size(), sum.keyframes, sum.boxes,
               sum.keyframes ? static_cast<double>(sum.points) / sum.keyframes : 0.0);

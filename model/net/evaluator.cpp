@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "model/dataset.h"
+#include "model/progress.h"
 #include "model/qa/generator.h"
 
 namespace model {
@@ -61,8 +62,11 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
   if (!opt.traces_path.empty()) traces.emplace(opt.traces_path, std::vector<std::string>{});
   double sum_q = 0, sum_e = 0;
   int done = 0;
-  const auto t0 = std::chrono::steady_clock::now();
+  Progress progress("eval", static_cast<int64_t>(per_scan.size()), "scans",
+                    !opt.quiet && Progress::stderr_is_terminal());
+  int64_t scans_seen = 0;
   for (auto& [token, recs] : per_scan) {
+    progress.update(scans_seen++, std::to_string(done) + " questions");
     Scene& sc = *by_token[token];
     const bool had = !sc.points.empty();
     if (!had) {
@@ -97,12 +101,9 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
       scan_proposals_counted |= !tr.proposals.empty();
       ++done;
     }
-    if (!opt.quiet && (rep.scans % 50 == 0)) {
-      double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      std::printf("eval: %d scans, %d queries, %.1f queries/s\n", rep.scans, done, done / std::max(1e-9, el));
-      std::fflush(stdout);
-    }
   }
+  progress.update(scans_seen, std::to_string(done) + " questions");
+  progress.finish();
   rep.mean_query_ms = rep.queries ? sum_q / rep.queries : 0;
   rep.mean_encode_ms = rep.scans ? sum_e / rep.scans : 0;
   rep.peak_rss_mb = peak_rss_mb();

@@ -105,7 +105,9 @@ PretrainSummary pretrain_encoder(const NetConfig& cfg, std::vector<Scene>& scene
   ck.kind = "encoder";
   ck.config = cfg;
   ck.vocabulary = Tokenizer().words();
-  ck.state = {step, total, sum.last_loss};
+  ck.state.step = step;
+  ck.state.total_steps = total;
+  ck.state.last_loss = sum.last_loss;
   ck.tensors = module_tensors(*enc);
   save_checkpoint(opt.out, ck);
   sum.steps = step;

@@ -7,6 +7,8 @@
 #include <ctime>
 #include <exception>
 
+#include <unistd.h>
+
 #include "model/dataset.h"
 
 namespace model::net {
@@ -38,7 +40,12 @@ void Logger::progress(const std::string& what, int64_t done, int64_t total, doub
   else
     std::snprintf(buf, sizeof buf, "%s %lld/%lld %s %.2f/s ETA %d:%02d", what.c_str(), static_cast<long long>(done),
                   static_cast<long long>(total), detail.c_str(), rate, static_cast<int>(eta) / 60, static_cast<int>(eta) % 60);
+  // The log file keeps every progress line; the screen shows them only on a terminal, as the
+  // other commands do (model/progress.h).
+  const bool was_quiet = quiet_;
+  quiet_ = quiet_ || ::isatty(STDOUT_FILENO) != 1;
   line(buf);
+  quiet_ = was_quiet;
 }
 
 bool load_points_or_skip(Scene& scene, Logger& log, const std::string& what) {

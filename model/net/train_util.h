@@ -27,7 +27,8 @@ class Logger {
  public:
   Logger(const std::string& path, bool quiet);
   void line(const std::string& text);
-  // "<what> done/total (global step/total) <detail> <rate>/s ETA m:ss"
+  // "<what> done/total (global step/total) <detail> <rate>/s ETA m:ss", to the log file, and
+  // to stdout only when that is a terminal.
   void progress(const std::string& what, int64_t done, int64_t total, double seconds, const std::string& detail,
                 int64_t global_done = -1, int64_t global_total = -1);
 

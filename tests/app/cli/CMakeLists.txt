@@ -29,3 +29,6 @@ set_tests_properties(cli_shard PROPERTIES LABELS "cli" TIMEOUT 300)
 # no report or traces behind.
 add_test(NAME cli_eval_errors COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/eval_errors_test.sh $<TARGET_FILE:spatiallidar> ${sl_have_net})
 set_tests_properties(cli_eval_errors PROPERTIES LABELS "cli" TIMEOUT 300)
+# Progress (count, rate, ETA) on a terminal only: sim, qa, batch render, eval, train.
+add_test(NAME cli_progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/progress_test.sh $<TARGET_FILE:spatiallidar> ${sl_have_net})
+set_tests_properties(cli_progress PROPERTIES LABELS "cli" TIMEOUT 300)
