@@ -1,5 +1,6 @@
 #include "app/studio/backend_client.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <stdexcept>
 #include <utility>
@@ -56,7 +57,7 @@ void BackendClient::start() {
   variant_.clear();
   model::BackendRequest hello;
   hello.op = "hello";
-  const model::BackendReply r = request(hello);
+  const model::BackendReply r = request(hello, std::max(options_.timeout, options_.startup_timeout));
   if (r.protocol != 0 && r.protocol != model::kBackendProtocol)
     fail_and_stop(label_ + " speaks protocol " + std::to_string(r.protocol) + "; this studio speaks " +
                   std::to_string(model::kBackendProtocol));
@@ -102,15 +103,15 @@ std::string BackendClient::exit_text(const std::string& op) {
   return m;
 }
 
-model::BackendReply BackendClient::request(model::BackendRequest r) {
+model::BackendReply BackendClient::request(model::BackendRequest r, std::chrono::milliseconds limit_ms) {
   if (!child_)
     throw std::runtime_error(label_ + " is not running" + (stopped_why_.empty() ? "" : " (" + stopped_why_ + ")") +
                              ": Restart backend starts it again");
   const std::string& op = r.op;
   if (interrupted_) fail_and_stop(label_ + " was stopped during " + op);
   r.id = std::to_string(next_id_++);
-  const auto deadline = ChildProcess::Clock::now() + options_.timeout;
-  const std::string limit = seconds_text(options_.timeout);
+  const auto deadline = ChildProcess::Clock::now() + limit_ms;
+  const std::string limit = seconds_text(limit_ms);
   switch (child_->write_line(model::format_backend_request(r), deadline)) {
     case Io::timeout: fail_and_stop(label_ + " did not read the " + op + " request within " + limit + "; it was stopped");
     case Io::interrupted: fail_and_stop(label_ + " was stopped during " + op);
@@ -148,7 +149,7 @@ void BackendClient::encode(const model::BackendSample& sample) {
   model::BackendRequest r;
   r.op = "encode";
   r.sample = sample;
-  request(r);
+  request(r, options_.timeout);
 }
 
 model::Trace BackendClient::answer(const model::BackendSample& sample, const std::string& question,
@@ -158,7 +159,7 @@ model::Trace BackendClient::answer(const model::BackendSample& sample, const std
   r.sample = sample;
   r.question = question;
   r.qa_id = qa_id;
-  const model::BackendReply reply = request(r);
+  const model::BackendReply reply = request(r, options_.timeout);
   if (reply.trace_json.empty())
     throw std::runtime_error(label_ + " answered without a trace (reply.trace: expected a trace record, docs/traces.md)");
   model::Trace t;

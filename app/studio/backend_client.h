@@ -20,6 +20,9 @@ namespace app {
 struct BackendOptions {
   std::string command;  // run through /bin/sh -c
   std::chrono::milliseconds timeout{30000};  // per request
+  // `hello`, the first request, also waits for the backend's start-up (a model loading onto a
+  // GPU, Python importing torch): it gets the longer of this and `timeout`.
+  std::chrono::milliseconds startup_timeout{60000};
 };
 
 class BackendClient {
@@ -50,7 +53,7 @@ class BackendClient {
   void clear_interrupt();
 
  private:
-  model::BackendReply request(model::BackendRequest r);
+  model::BackendReply request(model::BackendRequest r, std::chrono::milliseconds limit);
   [[noreturn]] void fail_and_stop(const std::string& what);
   std::string exit_text(const std::string& op);
 

@@ -139,9 +139,19 @@ def run_case(a, fx, env, tmp, name, timeout_s, expect):
         err = text("live_error")
         check(err.startswith("backend '%s' %s" % (command, expect)), "the panel says: %s" % err)
         check(took < timeout_s + 3, "within the time limit (%.1f s)" % took)
-        it = items()["live_error"]
-        red = shot("2_error.png").count((it["x"], it["y"], it["w"], it["h"]), reddish)
-        check(red > 30, "the message is drawn in the error colour (%d px)" % red)
+        # The UI map names the frame that holds the message; the screen may show it a frame
+        # later on a loaded machine, so look again for a few seconds.
+        red = [0]
+
+        def message_drawn():
+            it = items()["live_error"]
+            red[0] = shot("2_error.png").count((it["x"], it["y"], it["w"], it["h"]), reddish)
+            return red[0] > 30
+        try:
+            wait_for(message_drawn, 5, "the message in the error colour")
+        except RuntimeError:
+            pass  # reported by the check below
+        check(red[0] > 30, "the message is drawn in the error colour (%d px)" % red[0])
         wait_for(lambda: not alive(first[0]), 5, "the backend process to end")
         check(not alive(first[0]), "the backend process %d is gone" % first[0])
 

@@ -212,6 +212,14 @@ TEST_F(BackendTest, AnInvalidTraceIsCheckedLikeATraceFileRecord) {
   EXPECT_TRUE(c.running());  // a well-formed reply: the backend goes on
 }
 
+TEST_F(BackendTest, HelloWaitsForAStartUpLongerThanTheRequestLimit) {
+  // A model that loads for 1.5 s before it reads: hello waits (start-up allowance), an answer
+  // request would not.
+  BackendClient c({"sleep 1.5; exec " + script("hang_backend.py"), 500ms, 10000ms});
+  EXPECT_EQ(error_of([&] { c.start(); }), "");
+  EXPECT_TRUE(c.running());
+}
+
 TEST_F(BackendTest, FailuresBeforeTheHelloAreNamed) {
   struct Case {
     std::string command, expect;
@@ -227,7 +235,7 @@ TEST_F(BackendTest, FailuresBeforeTheHelloAreNamed) {
       {"exec 1>&-; sleep 30", "backend 'exec 1>&-; sleep 30' closed its stdout before it replied to hello"},
   };
   for (const Case& k : cases) {
-    BackendClient c({k.command, 1000ms});
+    BackendClient c({k.command, 1000ms, 1000ms});  // hello's start-up allowance cut to 1 s too
     double s = 0;
     const std::string err = error_of([&] { c.start(); }, &s);
     EXPECT_NE(err.find(k.expect), std::string::npos) << k.command << "\n  got: " << err;
