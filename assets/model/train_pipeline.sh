@@ -13,6 +13,10 @@
 set -eu
 BIN=${1:-build/app/cli/spatiallidar}
 WORK=${2:-/tmp/slrun}
+# The LM's epochs and its safety stop in seconds (environment; the shipped runs' values are in
+# commands.md).
+EPOCHS=${EPOCHS:-7}
+TIME_BUDGET=${TIME_BUDGET:-6600}
 CFG=assets/model/config.json
 export OMP_WAIT_POLICY=PASSIVE
 mkdir -p "$WORK/stages"
@@ -45,12 +49,12 @@ stage qa_dense "qa_dense.jsonl" \
 stage pretrain "encoder.ckpt" \
   "$BIN" pretrain-encoder --dataroot "$WORK/sim" --config "$CFG" --out "$WORK/encoder.ckpt" --epochs 1 \
   --max-steps 2560 --lr 2e-3 --threads 2 --log "$WORK/pretrain.log"
-# 7 epochs of 1900 steps; --time-budget is only a safety stop (it was not reached).
+# EPOCHS epochs of 1900 steps; --time-budget is only a safety stop.
 # shellcheck disable=SC2046
 stage train "spatiallidar_lm.ckpt" \
   "$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa_dense.jsonl" --variant prl_keype --config "$CFG" \
   --encoder "$WORK/encoder.ckpt" --out "$WORK/prl_keype.ckpt" --export "$WORK/spatiallidar_lm.ckpt" \
-  --epochs 7 --threads 2 --save-every 500 --log-every 20 --time-budget 6600 --log "$WORK/train.log" \
+  --epochs "$EPOCHS" --threads 2 --save-every 500 --log-every 20 --time-budget "$TIME_BUDGET" --log "$WORK/train.log" \
   $(resume_flag "$WORK/prl_keype.ckpt")
 stage eval "eval_val.json" \
   "$BIN" eval --checkpoint "$WORK/spatiallidar_lm.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --split val \

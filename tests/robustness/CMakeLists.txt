@@ -8,4 +8,7 @@ if(Python3_FOUND AND TARGET spatiallidar AND SL_WITH_TORCH)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/hostile_inputs.py --cli $<TARGET_FILE:spatiallidar>
                    --checkpoint ${PROJECT_SOURCE_DIR}/assets/model/spatiallidar_lm.ckpt)
   set_tests_properties(robustness_hostile_inputs PROPERTIES LABELS robustness TIMEOUT 900)
+  if(SL_SANITIZE)  # ASan reserves terabytes of address space: RLIMIT_AS cannot bound it
+    set_tests_properties(robustness_hostile_inputs PROPERTIES ENVIRONMENT SL_ROBUSTNESS_NO_MEMORY_LIMIT=1)
+  endif()
 endif()

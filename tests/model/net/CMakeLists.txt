@@ -6,6 +6,9 @@ sl_add_test(NAME net_tokenizer_tests SOURCES test_tokenizer.cpp test_checkpoint_
 sl_add_test(NAME net_unit_tests SOURCES test_shapes.cpp test_prl.cpp test_checkpoint.cpp
             LIBS sl_net ${TORCH_LIBRARIES} LABELS net)
 sl_add_test(NAME net_train_tests SOURCES test_train_tiny.cpp test_train_resume.cpp LIBS sl_net ${TORCH_LIBRARIES} LABELS net)
+if(SL_SANITIZE)  # fewer tiny-training steps under ASan (test_train_tiny.cpp)
+  target_compile_definitions(net_train_tests PRIVATE SL_SANITIZED_BUILD=1)
+endif()
 # Reuse sl_net's precompiled torch header (saves ~20 s per test source).
 target_precompile_headers(net_unit_tests REUSE_FROM sl_net)
 target_precompile_headers(net_train_tests REUSE_FROM sl_net)

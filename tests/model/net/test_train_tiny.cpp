@@ -18,6 +18,14 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Under ASan + UBSan (scripts/test.sh) a step is ~7x slower: that build trains a tenth of the
+// steps and checks everything but how much the model learned.
+#ifdef SL_SANITIZED_BUILD
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
 double mean(const std::vector<double>& v, size_t b, size_t e) {
   double s = 0;
   for (size_t i = b; i < e; ++i) s += v[i];
@@ -33,13 +41,14 @@ TEST(TrainTiny, LossFallsAndTrainAccuracyBeatsChance) {
   opt.out = (dir / "tiny.ckpt").string();
   opt.quiet = true;
   opt.threads = 1;  // OpenMP threads spinning on a loaded 2-core CI machine cost more than they give
+  if (kSanitized) opt.max_steps = 60;
   model::TrainData data{set.scenes, set.records};
   auto sum = model::train_model(cfg, data, opt);
   ASSERT_EQ(sum.steps, sum.total_steps);
   const auto& L = sum.loss_per_step;
   ASSERT_GE(L.size(), 40u);
   const double first = mean(L, 0, 20), last = mean(L, L.size() - 20, L.size());
-  EXPECT_LT(last, 0.6 * first) << "loss " << first << " -> " << last;
+  if (!kSanitized) EXPECT_LT(last, 0.6 * first) << "loss " << first << " -> " << last;
 
   // Accuracy on the scenes it trained on: in the CI budget the tiny model learns the classes
   // (chance: 1 of 3) but does not yet generalise to held-out scenes (docs/model.md).
@@ -54,7 +63,7 @@ TEST(TrainTiny, LossFallsAndTrainAccuracyBeatsChance) {
   ASSERT_GT(oi.n, 100);
   ASSERT_GT(loc.n, 50);
   const double oi_acc = static_cast<double>(oi.class_correct) / oi.n;
-  EXPECT_GT(oi_acc, 0.5) << "object identification accuracy " << oi_acc << " (chance 0.33)";
+  if (!kSanitized) EXPECT_GT(oi_acc, 0.5) << "object identification accuracy " << oi_acc << " (chance 0.33)";
   EXPECT_EQ(loc.no_coordinate, 0) << "every localization answer carries a <loc> coordinate";
   auto traces = model::read_traces_jsonl(eo.traces_path);
   EXPECT_EQ(traces.size(), static_cast<size_t>(rep.queries));
