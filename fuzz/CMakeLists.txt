@@ -7,7 +7,8 @@ if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
 endif()
 
 get_property(sl_io_sources GLOBAL PROPERTY SL_IO_SOURCES)
-add_library(sl_io_fuzz STATIC ${PROJECT_SOURCE_DIR}/model/classes.cpp ${sl_io_sources})
+add_library(sl_io_fuzz STATIC ${PROJECT_SOURCE_DIR}/model/classes.cpp ${PROJECT_SOURCE_DIR}/model/input_file.cpp
+            ${sl_io_sources})
 target_include_directories(sl_io_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sl_io_fuzz PUBLIC Eigen3::Eigen PRIVATE nlohmann_json::nlohmann_json
                       ${SL_PCL_IO_LIBRARY} ${SL_PCL_COMMON_LIBRARY})
@@ -24,7 +25,8 @@ endforeach()
 
 # The trace reader (model/trace*.cpp): reading, the invariants of what it accepts, write + re-read.
 add_library(sl_trace_fuzz STATIC ${PROJECT_SOURCE_DIR}/model/trace.cpp ${PROJECT_SOURCE_DIR}/model/trace_read.cpp
-            ${PROJECT_SOURCE_DIR}/model/json_util.cpp ${PROJECT_SOURCE_DIR}/model/output_file.cpp)
+            ${PROJECT_SOURCE_DIR}/model/json_util.cpp ${PROJECT_SOURCE_DIR}/model/input_file.cpp
+            ${PROJECT_SOURCE_DIR}/model/output_file.cpp)
 target_include_directories(sl_trace_fuzz PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sl_trace_fuzz PRIVATE nlohmann_json::nlohmann_json)
 add_executable(fuzz_trace_reader fuzz_trace_reader.cpp)
@@ -45,7 +47,7 @@ sl_warnings(fuzz_backend_protocol)
 # Recipes link sl_viz, which they read names from.
 set(m ${PROJECT_SOURCE_DIR}/model)
 set(a ${PROJECT_SOURCE_DIR}/app/studio/annotation)
-add_library(sl_readers_fuzz STATIC ${m}/classes.cpp ${m}/qa_record.cpp ${m}/json_util.cpp ${m}/output_file.cpp
+add_library(sl_readers_fuzz STATIC ${m}/classes.cpp ${m}/qa_record.cpp ${m}/json_util.cpp ${m}/input_file.cpp ${m}/output_file.cpp
             ${m}/net/checkpoint_format.cpp ${m}/net/config.cpp ${m}/net/tokenizer.cpp ${m}/net/examples.cpp
             ${m}/analysis/label_status.cpp ${a}/checksums.cpp ${a}/journal_file.cpp ${a}/journal_entry.cpp
             ${a}/annotation_edit.cpp)
@@ -62,3 +64,12 @@ foreach(target fuzz_qa_jsonl fuzz_checkpoint fuzz_tokenizer fuzz_journal_line fu
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   sl_warnings(${target})
 endforeach()
+
+# The figure builders and the GL renderer (OSMesa) fed fuzzed trace values and view options, on
+# the viz tests' fixed scan.
+add_executable(fuzz_figure fuzz_figure.cpp ${PROJECT_SOURCE_DIR}/tests/viz/synthetic.cpp)
+target_include_directories(fuzz_figure PRIVATE ${PROJECT_SOURCE_DIR}/tests/viz)
+target_link_libraries(fuzz_figure PRIVATE sl_viz_headless)
+target_compile_options(fuzz_figure PRIVATE -fsanitize=fuzzer)
+target_link_options(fuzz_figure PRIVATE -fsanitize=fuzzer)
+sl_warnings(fuzz_figure)

@@ -2,6 +2,7 @@
 // trace belongs to the scan and record it is drawn with.
 #include "viz/figure_builders.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -77,12 +78,14 @@ void check_trace(const model::Trace& t, const model::Scene& scene, const model::
   // fails here even when its qa_id was made to match.
   if (!scene.points.empty() && !t.token_c.empty()) {
     constexpr float kCell = 2.0f;  // metres: farther than any pooled token from its points
+    // Cell indices clamped to +-1e6 cells (2000 km), so no finite coordinate overflows an int.
+    auto cell = [](float v) { return static_cast<int>(std::clamp(std::floor(double(v) / kCell), -1e6, 1e6)); };
     std::unordered_set<long long> occupied;
     auto key = [](int x, int y) { return (long long)(x) * 1000003LL + y; };
-    for (const auto& p : scene.points) occupied.insert(key(int(std::floor(p.x / kCell)), int(std::floor(p.y / kCell))));
+    for (const auto& p : scene.points) occupied.insert(key(cell(p.x), cell(p.y)));
     size_t near = 0;
     for (const auto& c : t.token_c) {
-      const int cx = int(std::floor(c[0] / kCell)), cy = int(std::floor(c[1] / kCell));
+      const int cx = cell(c[0]), cy = cell(c[1]);
       bool hit = false;
       for (int dx = -1; dx <= 1 && !hit; ++dx)
         for (int dy = -1; dy <= 1 && !hit; ++dy) hit = occupied.count(key(cx + dx, cy + dy)) > 0;

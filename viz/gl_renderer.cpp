@@ -233,7 +233,10 @@ struct GlRenderer::Impl {
   // Source-over of a square of `size` px centred at (px, py) into the opaque plot image,
   // stored bottom-up like a GL texture so the blit is a straight copy.
   void splat(float px, float py, float size, Rgba c) {
+    if (!(size > 0 && size <= 64)) size = 1;
     const int s = std::max(1, int(std::lround(size)));
+    // Outside the layer (or not a number): nothing to draw, and no float-to-int overflow below.
+    if (!(px > -float(s) && px < float(splat_w + s) && py > -float(s) && py < float(splat_h + s))) return;
     const int x0 = int(std::floor(px - 0.5f * s + 0.5f)), y0 = int(std::floor(py - 0.5f * s + 0.5f));
     const uint32_t a = c.a, ia = 255 - a;
     const uint32_t pr = c.r * a, pg = c.g * a, pb = c.b * a;
