@@ -35,9 +35,10 @@ target_compile_options(fuzz_trace_reader PRIVATE -fsanitize=fuzzer)
 target_link_options(fuzz_trace_reader PRIVATE -fsanitize=fuzzer)
 sl_warnings(fuzz_trace_reader)
 
-# The backend protocol's request reader (model/backend_protocol.cpp; inline points use the scan parser).
+# Both sides of the backend protocol (model/backend_protocol.cpp; inline points use the scan parser,
+# reply traces the trace reader).
 add_executable(fuzz_backend_protocol fuzz_backend_protocol.cpp ${PROJECT_SOURCE_DIR}/model/backend_protocol.cpp)
-target_link_libraries(fuzz_backend_protocol PRIVATE sl_io_fuzz nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_backend_protocol PRIVATE sl_io_fuzz sl_trace_fuzz nlohmann_json::nlohmann_json)
 target_compile_options(fuzz_backend_protocol PRIVATE -fsanitize=fuzzer)
 target_link_options(fuzz_backend_protocol PRIVATE -fsanitize=fuzzer)
 sl_warnings(fuzz_backend_protocol)

@@ -138,6 +138,8 @@ BackendReply parse_backend_reply(const std::string& line) {
     j = json::parse(line);
   } catch (const json::parse_error& e) {
     bad("reply", "one JSON object per line, not JSON from byte " + std::to_string(e.byte));
+  } catch (const json::exception& e) {  // e.g. out_of_range: a number no double holds (1e999)
+    bad("reply", std::string("JSON numbers a double holds (") + e.what() + ")");
   }
   if (!j.is_object()) bad("reply", std::string("a JSON object, got ") + j.type_name());
   BackendReply r;

@@ -121,7 +121,7 @@ EvalReport shard_report_from_json(const std::string& text, const std::string& pa
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(text);
-  } catch (const nlohmann::json::parse_error& e) {
+  } catch (const nlohmann::json::exception& e) {  // parse errors, and numbers beyond a double (1e999)
     throw std::runtime_error(path + ": not JSON (" + std::string(e.what()) + ")");
   }
   if (!j.is_object()) bad(path, "report", "a JSON object");

@@ -349,6 +349,7 @@ TEST(BackendProtocol, RepliesAreChecked) {
   const auto traced = model::parse_backend_reply("{\"id\":5,\"ok\":true,\"trace\":{\"a\":0.1}}");
   EXPECT_EQ(traced.trace_json, "{\"a\":0.1}");
   for (const char* bad : {"", "garbage", "[]", "{\"id\":1}", "{\"ok\":1}", "{\"ok\":false}", "{\"ok\":false,\"error\":2}",
-                          "{\"ok\":true,\"trace\":[1]}", "{\"ok\":true,\"protocol\":\"1\"}"})
+                          "{\"ok\":true,\"trace\":[1]}", "{\"ok\":true,\"protocol\":\"1\"}",
+                          "{\"ok\":true,\"protocol\":1e999}"})  // a number no double holds (found by the fuzzer)
     EXPECT_THROW(model::parse_backend_reply(bad), std::runtime_error) << bad;
 }

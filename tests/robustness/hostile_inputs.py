@@ -237,6 +237,8 @@ def matrix(cli, shipped_ckpt, w):
     shutil.copytree(sim, dir_root)
     os.remove(os.path.join(dir_root, "v1.0-sim", "scene.json"))
     os.makedirs(os.path.join(dir_root, "v1.0-sim", "scene.json"))
+    big_report = os.path.join(bad, "big_report.json")
+    write(big_report, '{"checkpoint": "c", "queries": 1e999}\n')
     dev_root = os.path.join(bad, "dev_sim")  # a table that is an endless device
     shutil.copytree(sim, dev_root)
     os.remove(os.path.join(dev_root, "v1.0-sim", "sample_data.json"))
@@ -322,6 +324,8 @@ def matrix(cli, shipped_ckpt, w):
     case(k, "1e999 in QA", cli, ev[:4] + [qa_inf] + ev[5:] + ["--out", "i.json"], w, 1, ["inf.jsonl:3"])
     case(k, "a string where a QA number belongs", cli, ev[:4] + [qa_str] + ev[5:] + ["--out", "s.json"], w, 1,
          ["str.jsonl:1", "target.xy"])
+    case(k, "1e999 in a shard report", cli, ["merge-reports", "--out", "m.json", big_report], w, 1,
+         ["big_report.json", "not JSON"])
     # Inputs that never end: a device is refused by name before anything reads it.
     case(k, "--qa /dev/zero", cli, ev[:4] + ["/dev/zero"] + ev[5:] + ["--out", "z.json"], w, 1,
          ["/dev/zero", "character device"])
