@@ -38,7 +38,9 @@ if(Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gui_test.py
                    --studio $<TARGET_FILE:spatiallidar-studio> --fixture $<TARGET_FILE:studio_fixture>
                    --keep ${CMAKE_CURRENT_BINARY_DIR}/gui_test)
-  set_tests_properties(studio_gui_xdotool PROPERTIES LABELS "gui" TIMEOUT 600)
+  # Each Xvfb test picks the first free display number: two started at once would pick the same
+  # one, so they never run at the same time.
+  set_tests_properties(studio_gui_xdotool PROPERTIES LABELS "gui" TIMEOUT 600 RESOURCE_LOCK xvfb_display)
   # The real checkpoint run live in the studio; skipped (exit 77) in a build without libtorch.
   add_test(NAME studio_live_checkpoint
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/live_test.py
@@ -58,5 +60,6 @@ if(Python3_FOUND)
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/backend_gui_test.py
                    --studio $<TARGET_FILE:spatiallidar-studio> --fixture $<TARGET_FILE:studio_fixture>
                    --keep ${CMAKE_CURRENT_BINARY_DIR}/backend_gui_test)
-  set_tests_properties(studio_gui_backend_hostile PROPERTIES LABELS "gui" SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set_tests_properties(studio_gui_backend_hostile PROPERTIES LABELS "gui" SKIP_RETURN_CODE 77 TIMEOUT 600
+                       RESOURCE_LOCK xvfb_display)
 endif()
