@@ -61,6 +61,16 @@ bool process_gone(pid_t pid) {
   return paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] == 'Z';
 }
 
+// SIGKILL is delivered asynchronously: on a loaded machine the process may take a moment to go.
+bool gone_within(pid_t pid, std::chrono::milliseconds limit) {
+  const auto end = std::chrono::steady_clock::now() + limit;
+  while (!process_gone(pid)) {
+    if (std::chrono::steady_clock::now() > end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return true;
+}
+
 // One simulated scene of two keyframes (studio_fixture, as the studio's scripted tests use),
 // the first keyframe loaded with its points, and a file for the fake backends' pids.
 class BackendTest : public ::testing::Test {
@@ -184,7 +194,7 @@ TEST_F(BackendTest, HangIsStoppedAtTheTimeLimitAndItsProcessKilled) {
   EXPECT_GE(s, 1.9);
   EXPECT_LT(s, 4.0);
   EXPECT_FALSE(c.running());
-  EXPECT_TRUE(process_gone(python)) << "pid " << python;
+  EXPECT_TRUE(gone_within(python, std::chrono::milliseconds(2000))) << "pid " << python;
   c.restart();
   EXPECT_EQ(c.name(), "hang_backend");
 }
