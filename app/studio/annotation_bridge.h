@@ -1,5 +1,4 @@
-// The studio's face of the annotation store (app/studio/annotation, owned by engineer
-// "annotation"): label status with a note, target / class / maneuver / question corrections,
+// The studio's face of the annotation store (app/studio/annotation): label status with a note, target / class / maneuver / question corrections,
 // undo and redo, each change journaled and durable before it is shown as saved, export.
 // The panels call only this, so the store's own API can evolve behind one file.
 #pragma once
