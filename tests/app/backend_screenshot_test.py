@@ -15,7 +15,6 @@ Exits 77 (CTest: skipped) when the studio was built without the network (no libt
 
 usage: backend_screenshot_test.py --studio BIN --cli BIN --fixture BIN --checkpoint CKPT [--out DIR]"""
 import argparse
-import json
 import os
 import re
 import shutil
@@ -24,7 +23,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from studio_test_util import Image, make_fixture, write_diff  # noqa: E402
+from studio_test_util import Image, live_fixture, write_diff  # noqa: E402
 
 SKIP = 77
 # At 1280x800 the Live layout (app/studio/ui_layout.cpp) has its toolbar above y = 58 and the
@@ -68,12 +67,7 @@ def main():
     a = ap.parse_args()
     tmp = tempfile.mkdtemp(prefix="sl_backend_shot_")
     try:
-        fx = make_fixture(a.fixture, tmp)
-        with open(fx["qa"]) as f:
-            recs = [json.loads(line) for line in f if line.strip()]
-        rec = next(r for r in recs if r["task"] == "localization")
-        env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(tmp, "xdg"))
-        env.pop("DISPLAY", None)
+        fx, rec, env = live_fixture(a.fixture, tmp)
 
         def studio(name, extra):
             out = os.path.join(tmp, name)

@@ -17,7 +17,6 @@ Exits 77 (CTest: skipped) when the studio was built without the network (no libt
 
 usage: live_test.py --studio BIN --fixture BIN --checkpoint CKPT [--out DIR]"""
 import argparse
-import json
 import os
 import re
 import shutil
@@ -26,7 +25,7 @@ import sys
 import tempfile
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from studio_test_util import Image, make_fixture  # noqa: E402
+from studio_test_util import Image, live_fixture  # noqa: E402
 
 SKIP = 77
 UNKNOWN = "zorblax"
@@ -63,12 +62,7 @@ def main():
     a = ap.parse_args()
     tmp = tempfile.mkdtemp(prefix="sl_live_")
     try:
-        fx = make_fixture(a.fixture, tmp)
-        with open(fx["qa"]) as f:
-            recs = [json.loads(line) for line in f if line.strip()]
-        rec = next(r for r in recs if r["task"] == "localization")
-        env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(tmp, "xdg"))
-        env.pop("DISPLAY", None)
+        fx, rec, env = live_fixture(a.fixture, tmp)
 
         def studio(name, extra):
             out = os.path.join(tmp, name)

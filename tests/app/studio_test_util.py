@@ -38,6 +38,18 @@ class Image:
         return n
 
 
+def live_fixture(fixture_bin, tmp):
+    """A fixture dataroot for a headless live run: (fixture, its first localization record, an
+    environment without DISPLAY and with its own config folder)."""
+    fx = make_fixture(fixture_bin, tmp)
+    with open(fx["qa"]) as f:
+        recs = [json.loads(line) for line in f if line.strip()]
+    rec = next(r for r in recs if r["task"] == "localization")
+    env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(tmp, "xdg"))
+    env.pop("DISPLAY", None)
+    return fx, rec, env
+
+
 def viridis_dark(r, g, b):
     """The low end of viridis (the ground returns coloured by height): dark purple-blue."""
     return 55 <= r <= 80 and g <= 75 and 80 <= b <= 145 and b > r + 20
