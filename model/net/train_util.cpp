@@ -19,14 +19,17 @@ double cosine_lr_factor(int64_t step, int64_t total, int64_t warmup) {
   return 0.5 * (1.0 + std::cos(M_PI * std::min(1.0, t)));
 }
 
-Logger::Logger(const std::string& path, bool quiet) : file_(path, std::ios::app), quiet_(quiet) {}
+Logger::Logger(const std::string& path, bool quiet)
+    : file_(path, std::ios::app), quiet_(quiet), progress_on_screen_(!quiet && ::isatty(STDOUT_FILENO) == 1) {}
 
-void Logger::line(const std::string& text) {
+void Logger::line(const std::string& text) { write(text, !quiet_); }
+
+void Logger::write(const std::string& text, bool on_screen) {
   std::time_t now = std::time(nullptr);
   char ts[32];
   std::strftime(ts, sizeof ts, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&now));
   if (file_) file_ << ts << " " << text << "\n" << std::flush;
-  if (!quiet_) std::printf("%s\n", text.c_str()), std::fflush(stdout);
+  if (on_screen) std::printf("%s\n", text.c_str()), std::fflush(stdout);
 }
 
 void Logger::progress(const std::string& what, int64_t done, int64_t total, double seconds, const std::string& detail,
@@ -42,10 +45,7 @@ void Logger::progress(const std::string& what, int64_t done, int64_t total, doub
                   static_cast<long long>(total), detail.c_str(), rate, static_cast<int>(eta) / 60, static_cast<int>(eta) % 60);
   // The log file keeps every progress line; the screen shows them only on a terminal, as the
   // other commands do (model/progress.h).
-  const bool was_quiet = quiet_;
-  quiet_ = quiet_ || ::isatty(STDOUT_FILENO) != 1;
-  line(buf);
-  quiet_ = was_quiet;
+  write(buf, progress_on_screen_);
 }
 
 bool load_points_or_skip(Scene& scene, Logger& log, const std::string& what) {

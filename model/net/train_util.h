@@ -34,7 +34,9 @@ class Logger {
 
  private:
   std::ofstream file_;
+  void write(const std::string& text, bool on_screen);
   bool quiet_;
+  bool progress_on_screen_;  // progress lines reach stdout only when it is a terminal
 };
 
 // Loads `scene`'s points for a training pass unless they are loaded. A scan that cannot be
