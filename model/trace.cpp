@@ -33,7 +33,7 @@ bool operator==(const Trace& a, const Trace& b) {
          a.pred_class == b.pred_class && a.pred_xy == b.pred_xy && a.token_c == b.token_c && a.token_a == b.token_a &&
          a.j_star == b.j_star && a.p_coarse == b.p_coarse && a.beta_index == b.beta_index && a.beta == b.beta &&
          a.fallback == b.fallback && a.encoder_ms == b.encoder_ms && a.lm_ms == b.lm_ms && a.prl_ms == b.prl_ms &&
-         a.sample_token == b.sample_token && same_prl(a.prl, b.prl) && a.hops == b.hops;
+         a.sample_token == b.sample_token && same_prl(a.prl, b.prl) && a.hops == b.hops && a.offset == b.offset;
 }
 
 namespace {
@@ -170,6 +170,10 @@ void write_tail(Out& o, const Trace& t) {
   o.raw("}");
   o.key("fallback");
   o.raw(t.fallback ? "true" : "false");
+  if (t.offset) {
+    o.key("offset");
+    o.opt_xy(t.offset);
+  }
   if (!t.hops.empty()) {
     o.key("hops");
     o.raw("[");

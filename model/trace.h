@@ -60,6 +60,9 @@ struct Trace {
   std::string sample_token;              // the scan the tokens came from; "" unknown
   std::optional<PrlParams> prl;
   std::vector<TraceHop> hops;            // empty: single retrieval (or none)
+  // A learned offset the model added to its refined coordinate: pred_xy includes it, so the
+  // refinement alone gave pred_xy - offset (prl_keype_offset; absent for the paper's variants).
+  std::optional<Vec2f> offset;
 };
 
 bool operator==(const TraceHop& a, const TraceHop& b);

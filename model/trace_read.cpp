@@ -421,6 +421,7 @@ Trace read_question(const json& j, Checker& ck, int version, const std::map<std:
     if (v->is_boolean()) t.fallback = v->get<bool>();
     else ck.bad("fallback", "true or false, " + got(*v));
   }
+  ck.opt_xy(j, "offset", t.offset);
   read_hops(j, ck, t);
   read_timing(j, ck, t);
   return t;

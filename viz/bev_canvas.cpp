@@ -71,6 +71,7 @@ Panel build_bev_canvas(const BevSources& in, const BevCanvasOptions& o) {
   if (qa && L.relations) add_relations(p, *qa, st);
   if (qa && L.prediction) add_truth(p, *qa, st);
   if (qa && L.hit_rings) add_hit_rings(p, *qa, st);
+  if (t && L.hops) add_hops(p, *t, st);
   if (t && L.prediction) add_prediction(p, qa, *t, st);
   if (L.ego) add_ego(p, st);
   return p;

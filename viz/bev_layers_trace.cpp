@@ -38,8 +38,9 @@ const Rgba kMaskGrey{175, 175, 175, 255};
 
 }  // namespace
 
-float trace_r_agg(const model::Trace&) { return float(model::kPrlRAgg); }
-float trace_r_nms(const model::Trace&) { return float(model::kPrlRNms); }
+// The radii the trace records (format 2); the paper's for a trace without them.
+float trace_r_agg(const model::Trace& t) { return t.prl && t.prl->r_agg > 0 ? t.prl->r_agg : float(model::kPrlRAgg); }
+float trace_r_nms(const model::Trace& t) { return t.prl && t.prl->r_nms >= 0 && t.prl->r_agg > 0 ? t.prl->r_nms : float(model::kPrlRNms); }
 
 void add_token_scores(Panel& p, const model::Trace& t, const ColorScale& scale, int mask_top_k, const LayerStyle& st) {
   PointLayer L;
@@ -172,6 +173,36 @@ std::vector<LegendEntry> n_ref_legend(const model::Trace& t, const ColorScale& s
   L.push_back({fmt("r_agg = %g m around p_j*", trace_r_agg(t)), {20, 20, 20, 255}, LegendSwatch::ring});
   if (t.p_coarse) L.push_back({"p~ (coarse)", {0, 0, 0, 255}, LegendSwatch::marker, MarkerShape::diamond});
   return L;
+}
+
+std::optional<Vec2> hop_position(const model::Trace& t, size_t k) {
+  if (k >= t.hops.size()) return std::nullopt;
+  const model::TraceHop& h = t.hops[k];
+  if (h.p_hat) return *h.p_hat;
+  if (h.j_star >= 0 && size_t(h.j_star) < t.proposals.size()) return t.proposals[size_t(h.j_star)].p;
+  return std::nullopt;
+}
+
+void add_hops(Panel& p, const model::Trace& t, const LayerStyle& st) {
+  if (t.hops.empty()) return;
+  Polyline path;
+  path.color = {40, 40, 40, 220};
+  path.line_px = 2;
+  path.dashed = true;
+  for (size_t k = 0; k < t.hops.size(); ++k) {
+    const auto at = hop_position(t, k);
+    if (!at) continue;
+    path.pts.push_back(*at);
+    const std::string& role = t.hops[k].role;
+    std::string label = "hop " + std::to_string(k + 1) + (role.empty() ? "" : ": " + role);
+    p.markers.push_back(make_marker(*at, MarkerShape::triangle_up, std::max(11.0f, 15.0f * st.k), with_alpha(role_color(role), 230),
+                                    {0, 0, 0, 255}, 1.5f, label));
+  }
+  if (t.pred_xy && !path.pts.empty()) path.pts.push_back(*t.pred_xy);
+  if (path.pts.size() >= 2) p.polylines.push_back(path);
+  if (st.legend)
+    p.legend.push_back({"retrieval hop k (role colour), in hop order to p^", {0, 0, 0, 255}, LegendSwatch::marker,
+                        MarkerShape::triangle_up});
 }
 
 }  // namespace viz

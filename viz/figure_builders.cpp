@@ -136,6 +136,9 @@ Figure build_qa_figure(const model::Scene& scene, const model::QaRecord* qa, con
     if (*o) focus.push_back({float((*o)->xy[0]), float((*o)->xy[1])});
   if (qa->query_xy) focus.push_back({float((*qa->query_xy)[0]), float((*qa->query_xy)[1])});
   if (trace && trace->pred_xy) focus.push_back(*trace->pred_xy);
+  if (trace && opt.layers.hops)
+    for (size_t k = 0; k < trace->hops.size(); ++k)
+      if (const auto at = hop_position(*trace, k)) focus.push_back(*at);
   if (focus.empty()) focus.push_back({0, 0});
   p.view = fit_view(focus, 6.0f, 10.0f, opt);
   p.title = question_title(*qa);
@@ -151,6 +154,7 @@ Figure build_qa_figure(const model::Scene& scene, const model::QaRecord* qa, con
   if (L.relations) add_relations(p, *qa, st);
   if (L.prediction) add_truth(p, *qa, st);
   if (L.hit_rings) add_hit_rings(p, *qa, st);
+  if (L.hops && trace) add_hops(p, *trace, st);
   if (L.prediction && trace) add_prediction(p, qa, *trace, st);
   if (L.ego) add_ego(p, st);
   return single(std::move(p), opt);

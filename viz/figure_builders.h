@@ -38,6 +38,7 @@ struct FigureLayers {
   bool hit_rings = true;     // the hit radii around the true centre
   bool proposals = true;     // seeds o_j, centres p_j by alpha_j, j*, r_NMS, p~
   bool n_ref = true;         // the r_agg circle around p_j* that holds N_ref
+  bool hops = true;          // where each retrieval hop of a multi-hop model landed (trace hops)
   bool legend = true;
   bool colorbar = true;
   bool scale_bar = true;

@@ -22,8 +22,8 @@ void on_stop_signal(int sig) { g_stop_signal = sig; }
 int cmd_train(int argc, char** argv) {
   Args a(argc, argv,
          "usage: spatiallidar train --dataroot D --qa qa.jsonl --out model.ckpt\n"
-         "         [--variant language_ce|smooth_l1|prl|prl_keype] [--config default|tiny|cfg.json] [--tiny]\n"
-         "         [--encoder encoder.ckpt] [--resume ckpt] [--split train|all] [--epochs N] [--max-steps N]\n"
+         "         [--variant language_ce|smooth_l1|prl|prl_keype|prl_keype_offset] [--config default|tiny|cfg.json]\n"
+         "         [--tiny] [--encoder encoder.ckpt | --init model.ckpt] [--resume ckpt] [--split train|all] [--epochs N] [--max-steps N]\n"
          "         [--time-budget SECONDS] [--threads 2] [--save-every 100] [--log train.log] [--seed S]\n"
          "         [--export weights.ckpt] [--version V] [--format nuscenes|kitti] [--allow-other-build]\n"
          "         [--augment on|dropout=0.08,jitter=0.02,scale=0.8:1.25,offset=3,thin=0.25:8]\n"
@@ -34,16 +34,19 @@ int cmd_train(int argc, char** argv) {
          "--resume continues from one exactly: the same schedule (--epochs / --max-steps give the\n"
          "total, not the remainder), optimiser state, data order and progress log. A resume on other\n"
          "data, or under another build, is refused (--allow-other-build overrides the latter).\n"
+         "--init starts from a trained model of any variant: the tensors it holds are loaded, those it\n"
+         "lacks (the offset head of prl_keype_offset) start as initialised; schedule and optimiser\n"
+         "start fresh.\n"
          "SIGINT / SIGTERM finish the current step, save the checkpoint and exit with status 130.\n",
          {"tiny", "quiet", "allow-other-build"});
   if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
   a.reject_unknown({"dataroot", "qa", "out", "variant", "config", "tiny", "encoder", "resume", "split", "epochs",
                     "max-steps", "time-budget", "threads", "save-every", "log", "seed", "version", "format", "quiet",
-                    "log-every", "export", "allow-other-build", "augment"});
+                    "log-every", "export", "allow-other-build", "augment", "init"});
   model::NetConfig cfg = model::load_config(a.has("tiny") ? "tiny" : a.get("config", "default"));
   if (auto v = a.maybe("variant")) {
     auto var = model::variant_from_name(*v);
-    if (!var) throw UsageError("--variant must be language_ce, smooth_l1, prl or prl_keype, got '" + *v + "'");
+    if (!var) throw UsageError("--variant must be language_ce, smooth_l1, prl, prl_keype or prl_keype_offset, got '" + *v + "'");
     cfg.variant = *var;
   }
   cfg.epochs = static_cast<int>(a.get_int("epochs", cfg.epochs));
@@ -54,6 +57,11 @@ int cmd_train(int argc, char** argv) {
   opt.export_path = a.get("export", "");
   opt.resume = a.get("resume", "");
   opt.encoder_checkpoint = a.get("encoder", "");
+  opt.init = a.get("init", "");
+  if (!opt.init.empty() && !opt.encoder_checkpoint.empty())
+    throw UsageError("--init and --encoder exclude each other (the initial model holds its encoder)");
+  if (!opt.init.empty() && !opt.resume.empty())
+    throw UsageError("--init and --resume exclude each other (a resumed run continues its own weights)");
   opt.split = a.get("split", "train");
   opt.threads = static_cast<int>(a.get_int("threads", 2));
   opt.save_every = static_cast<int>(a.get_int("save-every", 100));
@@ -77,7 +85,7 @@ int cmd_train(int argc, char** argv) {
   model::TrainData data;
   auto ds = model::load_dataset(lo);
   std::vector<std::string> inputs = model::dataset_inputs(ds);
-  inputs.insert(inputs.end(), {a.required("qa"), opt.encoder_checkpoint});  // not --resume: it may be --out
+  inputs.insert(inputs.end(), {a.required("qa"), opt.encoder_checkpoint, opt.init});  // not --resume: it may be --out
   std::vector<std::string> outputs{opt.out, opt.log_path.empty() ? opt.out + ".log" : opt.log_path};
   if (!opt.export_path.empty()) outputs.push_back(opt.export_path);
   model::check_outputs(outputs, inputs);

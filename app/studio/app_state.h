@@ -41,6 +41,7 @@ struct Layers {
   bool pred_truth = true; // p^ vs the true centre, predicted vs true class
   bool error_rings = true;// the hit radii around the true centre
   bool range_rings = true;// every 20 m around the ego (no key)
+  bool hops = true;       // where each retrieval hop landed, for a model that writes hops (no key)
   viz::PointColoring colour = viz::PointColoring::height;
   bool shared_scale = false;  // one colour range for every sample (else per sample)
 };

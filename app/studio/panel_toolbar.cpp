@@ -72,6 +72,9 @@ void draw_toolbar(AppState& s, const ScreenRect& r) {
     ImGui::Checkbox(label, &layer_flag(s.layers, i));
     s.ui_map.note_last_item("layer" + std::to_string(i + 1), layer_name(i));
   }
+  ImGui::SameLine();
+  ImGui::Checkbox("hops", &s.layers.hops);
+  s.ui_map.note_last_item("layer_hops", "hops");
   ImGui::SameLine(0, 16);
   ImGui::TextUnformatted("8 colour");
   ImGui::SameLine();

@@ -37,9 +37,11 @@ void init_state(AppState& s, const StudioArgs& args) {
   s.layout = args.layout;
   if (const auto c = viz::point_coloring_from_name(args.colour)) s.layers.colour = *c;
   s.data.aggregated_sweeps = std::max(1, args.bench_sweeps);
-  if (!args.layers.empty())
-    for (int i = 0; i < kNumLayerToggles; ++i)
-      layer_flag(s.layers, i) = ("," + args.layers + ",").find("," + std::string(kLayerKeys[i]) + ",") != std::string::npos;
+  if (!args.layers.empty()) {
+    auto named = [&](const char* key) { return ("," + args.layers + ",").find("," + std::string(key) + ",") != std::string::npos; };
+    for (int i = 0; i < kNumLayerToggles; ++i) layer_flag(s.layers, i) = named(kLayerKeys[i]);
+    s.layers.hops = named(kHopsLayerKey);
+  }
   s.recent_path = recent_files_path();
   std::string warning;
   s.recent = load_recent_files(s.recent_path, &warning);

@@ -111,11 +111,11 @@ StudioArgs parse_studio_args(int argc, char** argv) {
     while (a <= s.layers.size()) {
       const size_t b = std::min(s.layers.find(',', a), s.layers.size());
       const std::string key = s.layers.substr(a, b - a);
-      bool known = key == "none";
+      bool known = key == "none" || key == kHopsLayerKey;
       for (const char* k : kLayerKeys) known = known || key == k;
       if (!known)
         throw UsageError("--layers: unknown layer '" + key +
-                         "' (points, boxes, proposals, n_ref, arrows, pred_truth, rings, none)");
+                         "' (points, boxes, proposals, n_ref, arrows, pred_truth, rings, hops, none)");
       a = b + 1;
     }
   }

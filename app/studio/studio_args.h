@@ -16,6 +16,8 @@ Layout layout_from_name(const std::string& name);
 
 // Command-line names of the canvas layers, in the order of the number keys 1..7.
 constexpr const char* kLayerKeys[7] = {"points", "boxes", "proposals", "n_ref", "arrows", "pred_truth", "rings"};
+// The layers --layers also names that have no number key.
+constexpr const char* kHopsLayerKey = "hops";
 
 struct StudioArgs {
   std::string dataroot, version, qa;

@@ -75,14 +75,21 @@ Checkpoint read_checkpoint(const std::string& path) {
   return ck;
 }
 
-void load_tensors(torch::nn::Module& m, const Checkpoint& ck, const std::string& path, const std::string& prefix) {
+void load_tensors(torch::nn::Module& m, const Checkpoint& ck, const std::string& path, const std::string& prefix,
+                  std::vector<std::string>* missing) {
   std::map<std::string, const torch::Tensor*> by_name;
   for (const auto& [n, t] : ck.tensors) by_name[prefix + n] = &t;
   torch::NoGradGuard ng;
   for (auto& [name, dst] : module_tensors(m)) {
     if (!prefix.empty() && name.rfind(prefix, 0) != 0) continue;
     auto it = by_name.find(name);
-    if (it == by_name.end()) refuse(path, "tensor '" + name + "' is missing (config or variant mismatch)");
+    if (it == by_name.end()) {
+      if (missing) {
+        missing->push_back(name);
+        continue;
+      }
+      refuse(path, "tensor '" + name + "' is missing (config or variant mismatch)");
+    }
     if (it->second->sizes() != dst.sizes()) {
       std::ostringstream os;
       os << "tensor '" << name << "' has shape " << it->second->sizes() << ", the model expects " << dst.sizes();

@@ -33,7 +33,10 @@ std::vector<std::pair<std::string, torch::Tensor>> module_tensors(torch::nn::Mod
 // Copies ck's tensors into m; throws naming the file and tensor for a missing tensor or a
 // shape mismatch. With `prefix`, only tensors of m named "<prefix>..." are filled, from
 // ck names without the prefix (loading an encoder checkpoint into the full model).
-void load_tensors(torch::nn::Module& m, const Checkpoint& ck, const std::string& path, const std::string& prefix = "");
+// `missing` null: a tensor of `m` absent from `ck` is refused. Non-null: it keeps its value and
+// its name is appended (initialising a new variant from another's checkpoint).
+void load_tensors(torch::nn::Module& m, const Checkpoint& ck, const std::string& path, const std::string& prefix = "",
+                  std::vector<std::string>* missing = nullptr);
 
 // Throws when the checkpoint's vocabulary differs from this build's tokenizer.
 void check_vocabulary(const Checkpoint& ck, const Tokenizer& tok, const std::string& path);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <stdexcept>
@@ -14,13 +15,14 @@
 namespace model {
 
 namespace {
-constexpr const char* kVariantNames[] = {"language_ce", "smooth_l1", "prl", "prl_keype"};
+constexpr const char* kVariantNames[] = {"language_ce", "smooth_l1", "prl", "prl_keype", "prl_keype_offset"};
+constexpr int kVariants = static_cast<int>(std::size(kVariantNames));
 }
 
 const char* variant_name(Variant v) { return kVariantNames[static_cast<int>(v)]; }
 
 std::optional<Variant> variant_from_name(const std::string& name) {
-  for (int i = 0; i < 4; ++i)
+  for (int i = 0; i < kVariants; ++i)
     if (name == kVariantNames[i]) return static_cast<Variant>(i);
   return std::nullopt;
 }
@@ -70,7 +72,8 @@ NetConfig tiny_config() {
   X(lm_heads) X(d_ff) X(max_text_len) X(fourier_bands_c) X(M) X(r_nms) X(r_agg) X(eta) X(B) \
   X(R) X(d_attn) X(min_ref_points) X(lambda_prl) X(lambda_con) X(tau) X(pos_box_margin)      \
   X(pos_radius_no_box) X(lr_lm) X(lr_encoder) X(weight_decay) X(warmup_ratio) X(adam_beta1)  \
-  X(adam_beta2) X(epochs) X(scans_per_step) X(freeze_encoder) X(grad_clip) X(near_range)
+  X(adam_beta2) X(epochs) X(scans_per_step) X(freeze_encoder) X(grad_clip) X(near_range) \
+  X(offset_bound)
 
 namespace {
 
@@ -151,6 +154,7 @@ void validate_config(const NetConfig& c, const std::string& where) {
   real("R", c.R, 0, 1000, true);
   whole("d_attn", c.d_attn, 1, 2048);
   whole("min_ref_points", c.min_ref_points, 0, 65536);
+  real("offset_bound", c.offset_bound, 0, 100, true);
   real("lambda_prl", c.lambda_prl, 0, 1000, false);
   real("lambda_con", c.lambda_con, 0, 1000, false);
   real("tau", c.tau, 0, 100, true);
@@ -197,7 +201,7 @@ NetConfig config_from_json(const std::string& text, const std::string& where) {
     if (!j["variant"].is_string()) throw std::runtime_error(where + ": config field 'variant': expected a string");
     auto v = variant_from_name(j["variant"].get<std::string>());
     if (!v)
-      throw std::runtime_error(where + ": config field 'variant': expected language_ce | smooth_l1 | prl | prl_keype");
+      throw std::runtime_error(where + ": config field 'variant': expected language_ce | smooth_l1 | prl | prl_keype | prl_keype_offset");
     c.variant = *v;
   }
 #define SL_GET(f)                                                                         \

@@ -10,11 +10,17 @@
 namespace model {
 
 // How the coordinate of a grounded answer is produced (SPEC-MODEL section 4, Table III).
-enum class Variant { language_ce, smooth_l1, prl, prl_keype };
+// prl_keype_offset is this project's variant beyond the paper: prl_keype plus a learned,
+// bounded offset that lets p^ leave the convex hull of N_ref (docs/model.md).
+enum class Variant { language_ce, smooth_l1, prl, prl_keype, prl_keype_offset };
 
 const char* variant_name(Variant v);                           // "prl_keype"
 std::optional<Variant> variant_from_name(const std::string& name);
-inline bool variant_uses_prl(Variant v) { return v == Variant::prl || v == Variant::prl_keype; }
+inline bool variant_uses_prl(Variant v) {
+  return v == Variant::prl || v == Variant::prl_keype || v == Variant::prl_keype_offset;
+}
+inline bool variant_uses_key_pe(Variant v) { return v == Variant::prl_keype || v == Variant::prl_keype_offset; }
+inline bool variant_has_offset(Variant v) { return v == Variant::prl_keype_offset; }
 
 struct NetConfig {
   Variant variant = Variant::prl_keype;
@@ -51,6 +57,9 @@ struct NetConfig {
   float R = 54.0f;
   int d_attn = 64;
   int min_ref_points = 3;               // fewer than this in N_ref -> fall back to p~
+  // prl_keype_offset only: p^ += offset_bound * tanh(MLP([h_loc, f_j*, phi(p^)])), so each
+  // component of the offset lies within [-offset_bound, offset_bound] metres.
+  float offset_bound = 3.0f;
 
   // --- losses (SPEC-MODEL section 3) ---
   float lambda_prl = 0.5f;

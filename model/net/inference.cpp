@@ -152,6 +152,7 @@ Trace InferenceSession::answer(const std::string& question, const std::string& q
         }
       tr.fallback = out.fallback[0].item<bool>();
       tr.pred_xy = Vec2f{out.p_hat[0][0].item<float>(), out.p_hat[0][1].item<float>()};
+      if (out.offset.defined()) tr.offset = Vec2f{out.offset[0][0].item<float>(), out.offset[0][1].item<float>()};
     }
     tr.prl_ms = ms_since(t_prl);
   }

@@ -59,6 +59,10 @@ PrlOutput retrieve_and_refine(const torch::Tensor& q, const torch::Tensor& k, co
   return out;
 }
 
+torch::Tensor bounded_offset(const torch::Tensor& x, torch::nn::Linear& l1, torch::nn::Linear& l2, double bound) {
+  return bound * torch::tanh(l2->forward(torch::gelu(l1->forward(x))));
+}
+
 torch::Tensor contrastive_loss(const torch::Tensor& s, const torch::Tensor& positives, double tau, torch::Tensor* valid) {
   auto logp = torch::log_softmax(s / tau, 1);                          // (Q,M')
   auto pos = positives.to(s.dtype());
@@ -68,7 +72,7 @@ torch::Tensor contrastive_loss(const torch::Tensor& s, const torch::Tensor& posi
   return loss;
 }
 
-PrlHeadImpl::PrlHeadImpl(const NetConfig& c, int C) : cfg(c), key_pe(c.variant == Variant::prl_keype) {
+PrlHeadImpl::PrlHeadImpl(const NetConfig& c, int C) : cfg(c), key_pe(variant_uses_key_pe(c.variant)) {
   g1 = register_module("g1", torch::nn::Linear(C, C));
   g2 = register_module("g2", torch::nn::Linear(C, 1));
   W_q = register_module("W_q", torch::nn::Linear(torch::nn::LinearOptions(cfg.d_model, cfg.d_attn).bias(false)));
@@ -76,8 +80,18 @@ PrlHeadImpl::PrlHeadImpl(const NetConfig& c, int C) : cfg(c), key_pe(c.variant =
   W_k2 = register_module("W_k2", torch::nn::Linear(torch::nn::LinearOptions(C, cfg.d_attn).bias(false)));
   // Key PE: W_p starts at zero so prl_keype begins as prl (SPEC-MODEL section 2).
   W_p = register_module("W_p", torch::nn::Linear(torch::nn::LinearOptions(4 * cfg.B, cfg.d_attn).bias(false)));
+  if (variant_has_offset(cfg.variant)) {
+    off1 = register_module("off1", torch::nn::Linear(cfg.d_model + C + 4 * cfg.B, cfg.d_model));
+    off2 = register_module("off2", torch::nn::Linear(cfg.d_model, 2));
+  }
   torch::NoGradGuard ng;
   W_p->weight.zero_();
+  // The offset starts at exactly zero, so prl_keype_offset begins as prl_keype (and can be
+  // initialised from a prl_keype checkpoint).
+  if (off2) {
+    off2->weight.zero_();
+    off2->bias.zero_();
+  }
 }
 
 Proposals PrlHeadImpl::proposals(const torch::Tensor& F, const torch::Tensor& c) {
@@ -95,7 +109,16 @@ torch::Tensor PrlHeadImpl::keys(const torch::Tensor& f, const torch::Tensor& p) 
 PrlOutput PrlHeadImpl::forward(const torch::Tensor& h_loc, const Proposals& props, const torch::Tensor& F,
                                const torch::Tensor& c) {
   auto q = W_q->forward(h_loc);                                        // (Q,d_attn)
-  return retrieve_and_refine(q, keys(props.f, props.p), W_k2->forward(F), c, props, cfg.r_agg, cfg.min_ref_points);
+  auto out = retrieve_and_refine(q, keys(props.f, props.p), W_k2->forward(F), c, props, cfg.r_agg, cfg.min_ref_points);
+  if (off1) {
+    // Delta(h_loc, f_j*): what the question asks, what the retrieved proposal is, and where it
+    // lies (the side the sensor saw); the box centre may lie behind the only face with points.
+    auto f_star = props.f.index_select(0, out.j_star);                // (Q,C)
+    auto where = fourier_features(out.p_hat.detach(), cfg.B, cfg.R);   // (Q,4B)
+    out.offset = bounded_offset(torch::cat({h_loc, f_star, where}, 1), off1, off2, cfg.offset_bound);
+    out.p_hat = out.p_hat + out.offset;
+  }
+  return out;
 }
 
 }  // namespace model::net

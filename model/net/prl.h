@@ -30,7 +30,9 @@ struct PrlOutput {
   torch::Tensor ref;       // (Q,P) bool, N_ref = {i : ||c_i - p_{j*}|| <= r_agg}
   torch::Tensor beta;      // (Q,P) softmax over N_ref (0 outside)
   torch::Tensor p_hat;     // (Q,2) p^ = sum_{i in N_ref} beta_i c_i, or p~ where fallback
+                           //       (prl_keype_offset: plus `offset`)
   torch::Tensor fallback;  // (Q) bool, |N_ref| < min_ref_points
+  torch::Tensor offset;    // (Q,2) prl_keype_offset only: the bounded offset added to p^
 };
 
 // a (P), c (P,2) -> seed indices (M') by descending a_i, suppressing seeds within r_nms
@@ -45,6 +47,9 @@ Proposals aggregate_proposals(const torch::Tensor& a, const torch::Tensor& F, co
 PrlOutput retrieve_and_refine(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& k_pt,
                               const torch::Tensor& c, const Proposals& props, double r_agg, int min_ref_points);
 
+// x (Q,D) -> bound * tanh(l2(gelu(l1(x)))): each component within [-bound, bound].
+torch::Tensor bounded_offset(const torch::Tensor& x, torch::nn::Linear& l1, torch::nn::Linear& l2, double bound);
+
 // s (Q,M'), positives (Q,M') bool -> (Q) L_con = -1/|P+| sum_{j in P+} log softmax(s/tau)_j,
 // 0 where P+ is empty; valid (Q) bool says which rows have a positive.
 torch::Tensor contrastive_loss(const torch::Tensor& s, const torch::Tensor& positives, double tau,
@@ -55,7 +60,7 @@ struct PrlHeadImpl : torch::nn::Module {
 
   // F (P,C), c (P,2) -> proposals
   Proposals proposals(const torch::Tensor& F, const torch::Tensor& c);
-  // h_loc (Q,d_model) -> PRL output over `props`
+  // h_loc (Q,d_model) -> PRL output over `props` (with the offset for prl_keype_offset)
   PrlOutput forward(const torch::Tensor& h_loc, const Proposals& props, const torch::Tensor& F, const torch::Tensor& c);
   // f (M',C), p (M',2) -> k (M',d_attn) = f W_k (+ W_p phi(p) with Key PE)
   torch::Tensor keys(const torch::Tensor& f, const torch::Tensor& p);
@@ -64,6 +69,9 @@ struct PrlHeadImpl : torch::nn::Module {
   bool key_pe;
   torch::nn::Linear g1{nullptr}, g2{nullptr};     // g_prop
   torch::nn::Linear W_q{nullptr}, W_k{nullptr}, W_k2{nullptr}, W_p{nullptr};
+  // prl_keype_offset: the offset MLP on [h_loc, f_j*, phi(p^)]; absent (null) otherwise, so
+  // the other variants' checkpoints hold exactly the paper's tensors.
+  torch::nn::Linear off1{nullptr}, off2{nullptr};
 };
 TORCH_MODULE(PrlHead);
 

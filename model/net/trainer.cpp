@@ -99,6 +99,17 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
                                " differs from --variant " + variant_name(cfg.variant));
     load_tensors(*model, resume_ck, opt.resume);
     log.line("resumed from " + opt.resume + " at step " + std::to_string(resume_ck.state.step));
+  } else if (!opt.init.empty()) {
+    if (!opt.encoder_checkpoint.empty()) throw std::invalid_argument("train: an initial model and an encoder checkpoint exclude each other");
+    auto init = read_checkpoint(opt.init);
+    if (init.kind != "model") throw std::runtime_error(opt.init + ": expected a trained model checkpoint, found kind '" + init.kind + "'");
+    check_vocabulary(init, tok, opt.init);
+    std::vector<std::string> fresh;
+    load_tensors(*model, init, opt.init, "", &fresh);
+    std::string names;
+    for (const auto& n : fresh) names += (names.empty() ? "" : ", ") + n;
+    log.line("initialised from " + opt.init + " (" + variant_name(init.config.variant) + ")" +
+             (fresh.empty() ? std::string() : "; new tensors: " + names));
   } else if (!opt.encoder_checkpoint.empty()) {
     auto enc = read_checkpoint(opt.encoder_checkpoint);
     if (enc.kind != "encoder") throw std::runtime_error(opt.encoder_checkpoint + ": expected an encoder checkpoint, found kind '" + enc.kind + "'");

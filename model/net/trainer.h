@@ -20,6 +20,10 @@ struct TrainOptions {
   std::string log_path;             // "" -> out + ".log"
   std::string resume;               // checkpoint to resume from ("" = start fresh)
   std::string encoder_checkpoint;   // pretrained encoder (spatiallidar pretrain-encoder)
+  // A trained model to start from ("" = none): every tensor it holds, whatever its variant;
+  // tensors it lacks (the offset head of prl_keype_offset) keep their initialisation. The
+  // schedule and the optimiser start fresh. Not with encoder_checkpoint.
+  std::string init;
   std::string split = "train";      // records of this split are trained on ("all" = every record)
   int threads = 2;
   int save_every = 100;             // steps between checkpoints

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "synthetic.h"
+#include "viz/bev_canvas.h"
 #include "viz/colormap.h"
 #include "viz/figure_builders.h"
 #include "viz/figure_layout.h"
@@ -96,6 +97,55 @@ TEST(Builders, QaHighlightsRolesAndRings) {
   EXPECT_EQ(rings, 3);                           // 0.5, 1, 2 m
   EXPECT_NE(p.subtitle.find("error"), std::string::npos);
   EXPECT_NE(p.title.find(fx.qa.question), std::string::npos);
+}
+
+// A trace with hops: the qa figure (panel (a) of the composite) and the studio canvas mark
+// where each hop landed in its role's colour, joined in hop order to p^; the layer switch
+// removes them, and a trace without hops draws none.
+TEST(Builders, HopsAreMarkedInRoleColoursAndJoinedToTheAnswer) {
+  auto fx = viz_test::make_fixture();
+  model::Trace t = fx.trace;
+  ASSERT_GE(t.proposals.size(), 2u);
+  ASSERT_TRUE(t.pred_xy);
+  model::TraceHop ref;
+  ref.role = "reference";
+  ref.j_star = 1;  // no p^: marked at the centre of its j*
+  model::TraceHop target;
+  target.role = "target";
+  target.j_star = 0;
+  target.p_hat = model::Vec2f{(*t.pred_xy)[0] + 1, (*t.pred_xy)[1]};
+  t.hops = {ref, target};
+  auto count = [](const viz::Panel& p, const std::string& label, viz::Vec2* at) {
+    int n = 0;
+    for (const auto& m : p.markers)
+      if (m.shape == viz::MarkerShape::triangle_up && m.label == label) {
+        ++n;
+        if (at) *at = m.xy;
+      }
+    return n;
+  };
+  auto joined = [&](const viz::Panel& p) {
+    for (const auto& l : p.polylines)
+      if (l.dashed && l.pts.size() == 3 && l.pts.back() == *t.pred_xy) return true;
+    return false;
+  };
+  viz::FigureOptions opt;
+  viz::Vec2 at{};
+  const viz::Panel qa = viz::build_qa_figure(fx.scene, &fx.qa, &t, opt).panels.at(0);
+  EXPECT_EQ(count(qa, "hop 1: reference", &at), 1);
+  EXPECT_EQ(at, t.proposals[1].p);
+  EXPECT_EQ(count(qa, "hop 2: target", &at), 1);
+  EXPECT_EQ(at, *target.p_hat);
+  EXPECT_TRUE(joined(qa));
+  viz::BevCanvasOptions co;
+  const viz::Panel canvas = viz::build_bev_canvas({&fx.scene, &fx.qa, &t}, co);
+  EXPECT_EQ(count(canvas, "hop 1: reference", nullptr), 1);
+  EXPECT_TRUE(joined(canvas));
+  for (const auto& m : canvas.markers)
+    if (m.label == "hop 1: reference") EXPECT_EQ(m.fill.b, viz::role_color("reference").b);
+  opt.layers.hops = false;
+  EXPECT_EQ(count(viz::build_qa_figure(fx.scene, &fx.qa, &t, opt).panels.at(0), "hop 1: reference", nullptr), 0);
+  EXPECT_EQ(count(viz::build_qa_figure(fx.scene, &fx.qa, &fx.trace, viz::FigureOptions{}).panels.at(0), "hop 1: reference", nullptr), 0);
 }
 
 TEST(Builders, ScoresTopKMasksTheRest) {

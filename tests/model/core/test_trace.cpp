@@ -71,6 +71,7 @@ std::vector<model::Trace> scan_traces(const std::string& token, int n, std::mt19
       t.hops.push_back({"reference", {3, 1}, {0.6f, 0.3f}, 3, model::Vec2f{xy(rng), xy(rng)}});
       t.hops.push_back({"target", {2}, {0.9f}, 2, std::nullopt});
     }
+    if (q == 1) t.offset = model::Vec2f{0.75f, -1.5f};  // prl_keype_offset's learned offset
     out.push_back(t);
   }
   return out;

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <unistd.h>
 
@@ -159,6 +160,55 @@ TEST_F(TrainResume, UnreadableScanSkipsItsKeyframe) {
   EXPECT_NE(text.find(path), std::string::npos) << text;
   EXPECT_NE(text.find("keyframe skipped (" + std::to_string(questions_of_damaged) + " training questions)"),
             std::string::npos) << text;
+}
+
+// --init: a prl_keype_offset run starts from a prl_keype model: every tensor the model had is
+// loaded, the offset head (which it lacks) starts at zero output, and the log names it. A
+// model of another size is refused.
+TEST_F(TrainResume, InitStartsANewVariantFromAnotherVariantsModel) {
+  const auto base = options("base");
+  train(base);
+  const auto from = model::net::read_checkpoint(base.out);
+
+  auto init = options("offset");
+  init.init = base.out;
+  init.max_steps = 0;
+  const model::NetConfig paper_cfg = cfg_;
+  cfg_.variant = model::Variant::prl_keype_offset;
+  cfg_.epochs = 0;  // no step: the saved weights are the initial ones
+  train(init);
+  const auto got = model::net::read_checkpoint(init.out);
+  std::map<std::string, torch::Tensor> by_name(got.tensors.begin(), got.tensors.end());
+  for (const auto& [name, t] : from.tensors) {
+    ASSERT_TRUE(by_name.count(name)) << name;
+    EXPECT_TRUE(torch::equal(by_name[name], t)) << name;
+  }
+  ASSERT_TRUE(by_name.count("prl.off2.weight"));
+  EXPECT_EQ(by_name["prl.off2.weight"].abs().sum().item<float>(), 0.0f);
+  EXPECT_EQ(got.tensors.size(), from.tensors.size() + 4);  // off1, off2: weight and bias
+  std::ifstream log(init.out + ".log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("new tensors: prl.off1.weight"), std::string::npos) << text;
+
+  // The other way round, the offset model holds every tensor a prl_keype needs.
+  cfg_ = paper_cfg;
+  auto back = options("back");
+  back.init = init.out;
+  back.max_steps = 0;
+  cfg_.epochs = 0;
+  EXPECT_NO_THROW(train(back));
+  // A model of another size is refused, naming the file and the tensor.
+  cfg_ = paper_cfg;
+  cfg_.d_attn = paper_cfg.d_attn * 2;
+  auto bad = options("bad");
+  bad.init = base.out;
+  try {
+    train(bad);
+    ADD_FAILURE() << "a run initialised from a model of another size";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(base.out), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("shape"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
