@@ -22,7 +22,8 @@ void on_stop_signal(int sig) { g_stop_signal = sig; }
 int cmd_train(int argc, char** argv) {
   Args a(argc, argv,
          "usage: spatiallidar train --dataroot D --qa qa.jsonl --out model.ckpt\n"
-         "         [--variant language_ce|smooth_l1|prl|prl_keype|prl_keype_offset] [--config default|tiny|cfg.json]\n"
+         "         [--variant language_ce|smooth_l1|prl|prl_keype|prl_keype_offset|prl_keype_hops|prl_keype_hops_offset]\n"
+         "         [--config default|tiny|cfg.json]\n"
          "         [--tiny] [--encoder encoder.ckpt | --init model.ckpt] [--resume ckpt] [--split train|all] [--epochs N] [--max-steps N]\n"
          "         [--time-budget SECONDS] [--threads 2] [--save-every 100] [--log train.log] [--seed S]\n"
          "         [--export weights.ckpt] [--version V] [--format nuscenes|kitti] [--allow-other-build]\n"
@@ -46,7 +47,8 @@ int cmd_train(int argc, char** argv) {
   model::NetConfig cfg = model::load_config(a.has("tiny") ? "tiny" : a.get("config", "default"));
   if (auto v = a.maybe("variant")) {
     auto var = model::variant_from_name(*v);
-    if (!var) throw UsageError("--variant must be language_ce, smooth_l1, prl, prl_keype or prl_keype_offset, got '" + *v + "'");
+    if (!var) throw UsageError("--variant must be language_ce, smooth_l1, prl, prl_keype, prl_keype_offset, prl_keype_hops or "
+                       "prl_keype_hops_offset, got '" + *v + "'");
     cfg.variant = *var;
   }
   cfg.epochs = static_cast<int>(a.get_int("epochs", cfg.epochs));

@@ -15,7 +15,9 @@
 namespace model {
 
 namespace {
-constexpr const char* kVariantNames[] = {"language_ce", "smooth_l1", "prl", "prl_keype", "prl_keype_offset"};
+constexpr const char* kVariantNames[] = {"language_ce",      "smooth_l1",      "prl",
+                                         "prl_keype",        "prl_keype_offset", "prl_keype_hops",
+                                         "prl_keype_hops_offset"};
 constexpr int kVariants = static_cast<int>(std::size(kVariantNames));
 }
 
@@ -201,7 +203,7 @@ NetConfig config_from_json(const std::string& text, const std::string& where) {
     if (!j["variant"].is_string()) throw std::runtime_error(where + ": config field 'variant': expected a string");
     auto v = variant_from_name(j["variant"].get<std::string>());
     if (!v)
-      throw std::runtime_error(where + ": config field 'variant': expected language_ce | smooth_l1 | prl | prl_keype | prl_keype_offset");
+      throw std::runtime_error(where + ": config field 'variant': expected language_ce | smooth_l1 | prl | prl_keype | prl_keype_offset | prl_keype_hops | prl_keype_hops_offset");
     c.variant = *v;
   }
 #define SL_GET(f)                                                                         \

@@ -10,17 +10,22 @@
 namespace model {
 
 // How the coordinate of a grounded answer is produced (SPEC-MODEL section 4, Table III).
-// prl_keype_offset is this project's variant beyond the paper: prl_keype plus a learned,
-// bounded offset that lets p^ leave the convex hull of N_ref (docs/model.md).
-enum class Variant { language_ce, smooth_l1, prl, prl_keype, prl_keype_offset };
+// This project's variants beyond the paper (docs/model.md), each prl_keype plus:
+//  prl_keype_offset       a learned, bounded offset that lets p^ leave the convex hull of N_ref;
+//  prl_keype_hops         a supervised <loc> readout per hop (reference, intermediate) before
+//                         the answer, whose retrieved proposal is fed back as the next input;
+//  prl_keype_hops_offset  both.
+enum class Variant { language_ce, smooth_l1, prl, prl_keype, prl_keype_offset, prl_keype_hops, prl_keype_hops_offset };
 
 const char* variant_name(Variant v);                           // "prl_keype"
 std::optional<Variant> variant_from_name(const std::string& name);
-inline bool variant_uses_prl(Variant v) {
-  return v == Variant::prl || v == Variant::prl_keype || v == Variant::prl_keype_offset;
+inline bool variant_uses_key_pe(Variant v) {
+  return v == Variant::prl_keype || v == Variant::prl_keype_offset || v == Variant::prl_keype_hops ||
+         v == Variant::prl_keype_hops_offset;
 }
-inline bool variant_uses_key_pe(Variant v) { return v == Variant::prl_keype || v == Variant::prl_keype_offset; }
-inline bool variant_has_offset(Variant v) { return v == Variant::prl_keype_offset; }
+inline bool variant_uses_prl(Variant v) { return v == Variant::prl || variant_uses_key_pe(v); }
+inline bool variant_has_offset(Variant v) { return v == Variant::prl_keype_offset || v == Variant::prl_keype_hops_offset; }
+inline bool variant_has_hops(Variant v) { return v == Variant::prl_keype_hops || v == Variant::prl_keype_hops_offset; }
 
 struct NetConfig {
   Variant variant = Variant::prl_keype;

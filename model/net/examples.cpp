@@ -20,6 +20,25 @@ std::vector<int> prompt_ids(const std::string& question, const Tokenizer& tok) {
   return ids;
 }
 
+namespace {
+
+// The object's centre, and its box found in the scene by annotation token.
+LocTarget loc_target(const QaObject& o, const Scene* scene) {
+  LocTarget t;
+  t.xy = {static_cast<float>(o.xy[0]), static_cast<float>(o.xy[1])};
+  if (scene)
+    for (const auto& b : scene->boxes)
+      if (b.token == o.annotation_token) {
+        t.has_box = true;
+        t.box = {static_cast<float>(b.x), static_cast<float>(b.y), static_cast<float>(b.l), static_cast<float>(b.w),
+                 static_cast<float>(b.yaw)};
+        break;
+      }
+  return t;
+}
+
+}  // namespace
+
 QuestionExample make_example(const QaRecord& r, const Scene* scene, const Tokenizer& tok, Variant variant) {
   QuestionExample ex;
   ex.qa_id = r.id;
@@ -35,6 +54,21 @@ QuestionExample make_example(const QaRecord& r, const Scene* scene, const Tokeni
     throw std::runtime_error("QA record " + r.id + ": field 'answer': '" + r.answer +
                              "' is not a class, yes/no or <loc> answer");
   std::vector<int> a;
+  // Hop readouts come first: the model grounds the reference (and the intermediate) before it
+  // names the target. Only for answers that hold a coordinate.
+  const bool grounded_answer = std::find(ans.ids.begin(), ans.ids.end(), tok.loc_id()) != ans.ids.end();
+  if (variant_has_hops(variant) && grounded_answer && r.reference) {
+    std::vector<std::pair<const char*, const QaObject*>> objs{{"reference", &*r.reference}};
+    if (r.intermediate) objs.push_back({"intermediate", &*r.intermediate});
+    for (const auto& [role, obj] : objs) {
+      HopTarget h;
+      h.role = role;
+      h.pos = static_cast<int>(ex.input.size() + a.size());
+      h.where = loc_target(*obj, scene);
+      ex.hops.push_back(h);
+      a.push_back(tok.loc_id());
+    }
+  }
   for (int id : ans.ids) {
     if (tok.is_class(id)) ex.answer_class = tok.class_index_of(id);
     if (id == tok.loc_id()) {
@@ -57,26 +91,28 @@ QuestionExample make_example(const QaRecord& r, const Scene* scene, const Tokeni
   }
   ex.target.push_back(tok.eos_id());
   if (ex.grounded && scene && r.target) {
-    for (const auto& b : scene->boxes)
-      if (b.token == r.target->annotation_token) {
-        ex.has_box = true;
-        ex.box = {static_cast<float>(b.x), static_cast<float>(b.y), static_cast<float>(b.l), static_cast<float>(b.w),
-                  static_cast<float>(b.yaw)};
-        break;
-      }
+    const LocTarget t = loc_target(*r.target, scene);
+    ex.has_box = t.has_box;
+    ex.box = t.box;
   }
   return ex;
 }
 
-bool is_positive(const QuestionExample& ex, float px, float py, float margin, float radius) {
-  if (!ex.has_box) {
-    float dx = px - ex.gt_xy[0], dy = py - ex.gt_xy[1];
+LocTarget answer_target(const QuestionExample& ex) { return {ex.gt_xy, ex.has_box, ex.box}; }
+
+bool is_positive(const LocTarget& t, float px, float py, float margin, float radius) {
+  if (!t.has_box) {
+    float dx = px - t.xy[0], dy = py - t.xy[1];
     return dx * dx + dy * dy <= radius * radius;
   }
-  const float dx = px - ex.box[0], dy = py - ex.box[1];
-  const float c = std::cos(ex.box[4]), s = std::sin(ex.box[4]);
+  const float dx = px - t.box[0], dy = py - t.box[1];
+  const float c = std::cos(t.box[4]), s = std::sin(t.box[4]);
   const float along = dx * c + dy * s, across = -dx * s + dy * c;
-  return std::fabs(along) <= ex.box[2] / 2 + margin && std::fabs(across) <= ex.box[3] / 2 + margin;
+  return std::fabs(along) <= t.box[2] / 2 + margin && std::fabs(across) <= t.box[3] / 2 + margin;
+}
+
+bool is_positive(const QuestionExample& ex, float px, float py, float margin, float radius) {
+  return is_positive(answer_target(ex), px, py, margin, radius);
 }
 
 }  // namespace model

@@ -14,6 +14,22 @@
 
 namespace model {
 
+// Where a <loc> readout should land: the object's centre and, where the scene has it, its box
+// (P+ of L_con).
+struct LocTarget {
+  std::array<float, 2> xy{};
+  bool has_box = false;
+  std::array<float, 5> box{};  // cx, cy, l, w, yaw
+};
+
+// A hop readout of the hop variants: a <loc> of the model's own output sequence, before the
+// answer, that retrieves the reference (then the intermediate) object.
+struct HopTarget {
+  std::string role;  // "reference" | "intermediate"
+  int pos = -1;      // index in input of the hop's <loc>; its hidden state queries PRL
+  LocTarget where;
+};
+
 struct QuestionExample {
   std::string qa_id;
   Task task = Task::localization;
@@ -26,6 +42,9 @@ struct QuestionExample {
   bool has_box = false;      // target box found in the scene (for P+ of L_con)
   std::array<float, 5> box{};  // cx, cy, l, w, yaw
   int answer_class = -1;     // class index of the answer word, -1 where none
+  // Hop variants, relational records: one readout per object the question names on the way to
+  // the target, in order. The input is then "<bos> q <sep> <loc>_ref [<loc>_mid] answer".
+  std::vector<HopTarget> hops;
 };
 
 // Throws std::runtime_error naming the record id for unknown words or a malformed answer.
@@ -38,6 +57,9 @@ std::vector<int> prompt_ids(const std::string& question, const Tokenizer& tok);
 
 // P+ membership: p inside the box enlarged by `margin` along each horizontal axis, or within
 // `radius` of gt where the box is unknown.
+bool is_positive(const LocTarget& t, float px, float py, float margin, float radius);
 bool is_positive(const QuestionExample& ex, float px, float py, float margin, float radius);
+// The answer's <loc> target of a grounded example.
+LocTarget answer_target(const QuestionExample& ex);
 
 }  // namespace model

@@ -18,6 +18,8 @@ double ms_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
 }
 constexpr int kMaxAnswerTokens = 4;
+constexpr int kMaxHops = 2;   // reference, intermediate
+constexpr int kHopTopK = 5;   // proposals kept per hop in the trace
 }  // namespace
 
 std::string default_checkpoint_path() {
@@ -90,20 +92,60 @@ Trace InferenceSession::answer(const std::string& question, const std::string& q
   tr.sample_token = m.sample_token;
   if (variant_uses_prl(m.cfg.variant)) tr.prl = PrlParams{m.cfg.r_agg, m.cfg.r_nms, m.cfg.M};
   const auto t_lm = std::chrono::steady_clock::now();
+  // Greedy decoding. Every <loc> is read out by PRL from its hidden state; the hop variants
+  // feed each readout's proposal back into the next input and ground the reference (and the
+  // intermediate) this way before the answer. The last <loc> is the answer's, those before
+  // it are hops.
+  const bool hops = variant_has_hops(m.cfg.variant);
+  const int max_new = kMaxAnswerTokens + (hops ? kMaxHops : 0);
   std::vector<int> gen;
-  int loc_pos = -1;
-  torch::Tensor h_loc;
-  for (int k = 0; k <= kMaxAnswerTokens; ++k) {
+  std::vector<int> loc_pos;          // index in ids of each generated <loc>
+  std::vector<torch::Tensor> h_locs;  // its hidden state (1,d), once the LM has run over it
+  std::vector<std::pair<int, torch::Tensor>> feedback;  // (position, (d)) hop feedback inputs
+  for (int k = 0; k <= max_new; ++k) {
     auto x = torch::tensor(std::vector<int64_t>(ids.begin(), ids.end()), torch::kLong).unsqueeze(0);  // (1,T)
-    auto hidden = m.model->run_questions(m.st, x);                                                  // (1,T,d)
-    if (loc_pos >= 0 && !h_loc.defined()) h_loc = hidden[0][loc_pos].unsqueeze(0);                   // (1,d)
-    if (k == kMaxAnswerTokens || static_cast<int>(ids.size()) >= m.cfg.max_text_len) break;
+    torch::Tensor extra;
+    if (!feedback.empty()) {
+      extra = torch::zeros({1, x.size(1), m.cfg.d_model});
+      for (const auto& [at, v] : feedback) extra[0][at] = v;
+    }
+    auto hidden = m.model->run_questions(m.st, x, extra);  // (1,T,d)
+    if (h_locs.size() < loc_pos.size()) {
+      h_locs.push_back(hidden[0][loc_pos.back()].unsqueeze(0));  // (1,d)
+      if (hops && static_cast<int>(h_locs.size()) <= kMaxHops) {
+        auto out = m.model->prl->forward(h_locs.back(), m.st.props, m.st.tokens.F, m.st.tokens.c);
+        static const char* kRoles[] = {"reference", "intermediate"};
+        TraceHop hop;
+        hop.role = kRoles[h_locs.size() - 1];
+        hop.j_star = static_cast<int>(out.j_star[0].item<int64_t>());
+        hop.p_hat = Vec2f{out.p_hat[0][0].item<float>(), out.p_hat[0][1].item<float>()};
+        auto top = out.alpha[0].topk(std::min<int64_t>(kHopTopK, out.alpha.size(1)));
+        for (int64_t n = 0; n < std::get<0>(top).size(0); ++n) {
+          hop.top_alpha.push_back(std::get<0>(top)[n].item<float>());
+          hop.top_index.push_back(static_cast<int>(std::get<1>(top)[n].item<int64_t>()));
+        }
+        tr.hops.push_back(hop);
+        feedback.emplace_back(static_cast<int>(ids.size()), m.model->hop_feedback(m.st, out.j_star)[0]);
+      }
+    }
+    if (k == max_new || static_cast<int>(ids.size()) >= m.cfg.max_text_len) break;
     int next = static_cast<int>(m.model->lm->logits(hidden[0][-1]).argmax().item<int64_t>());
     if (next == m.tok.eos_id()) break;
     ids.push_back(next);
     gen.push_back(next);
-    if (next == m.tok.loc_id() && loc_pos < 0) loc_pos = static_cast<int>(ids.size()) - 1;
+    if (next == m.tok.loc_id()) loc_pos.push_back(static_cast<int>(ids.size()) - 1);
   }
+  torch::Tensor h_loc = h_locs.empty() ? torch::Tensor() : h_locs.back();
+  // The hops are internal: the answer is what follows them, as SPEC-QA writes it.
+  if (tr.hops.size() == h_locs.size() && !tr.hops.empty()) tr.hops.pop_back();  // the last <loc> is the answer
+  size_t hop_locs = tr.hops.size();
+  for (auto it = gen.begin(); it != gen.end() && hop_locs > 0;)
+    if (*it == m.tok.loc_id()) {
+      it = gen.erase(it);
+      --hop_locs;
+    } else {
+      ++it;
+    }
   tr.lm_ms = ms_since(t_lm);
   tr.answer_text = m.tok.decode(gen);
   std::vector<int> bins;

@@ -94,11 +94,12 @@ PrefixCache LanguageModelImpl::run_prefix(const torch::Tensor& prefix) {
   return cache;
 }
 
-torch::Tensor LanguageModelImpl::run_text(const torch::Tensor& ids, const PrefixCache& cache) {
+torch::Tensor LanguageModelImpl::run_text(const torch::Tensor& ids, const PrefixCache& cache, const torch::Tensor& extra) {
   if (ids.size(1) > cfg.max_text_len)
     throw std::runtime_error("question too long: " + std::to_string(ids.size(1)) + " tokens, the model takes at most " +
                              std::to_string(cfg.max_text_len));
   auto h = embed(ids);
+  if (extra.defined()) h = h + extra;
   for (size_t l = 0; l < layers.size(); ++l) h = layers[l]->forward_text(h, cache.k[l], cache.v[l]);
   return ln_f->forward(h);
 }

@@ -36,8 +36,9 @@ struct LanguageModelImpl : torch::nn::Module {
 
   // prefix embeddings (P,d) -> cache of every layer's K/V.
   PrefixCache run_prefix(const torch::Tensor& prefix);
-  // ids (Q,T) int64 -> final hidden states (Q,T,d) (after the final LayerNorm).
-  torch::Tensor run_text(const torch::Tensor& ids, const PrefixCache& cache);
+  // ids (Q,T) int64 -> final hidden states (Q,T,d) (after the final LayerNorm). `extra`
+  // (Q,T,d), where defined, is added to the input embeddings (the hop variants' feedback).
+  torch::Tensor run_text(const torch::Tensor& ids, const PrefixCache& cache, const torch::Tensor& extra = {});
   // hidden (...,d) -> logits (...,vocab)
   torch::Tensor logits(const torch::Tensor& hidden);
   // ids (Q,T) -> embeddings (Q,T,d): token + position + Fourier features of bin values.

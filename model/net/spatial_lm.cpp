@@ -23,6 +23,11 @@ SpatialLmImpl::SpatialLmImpl(const NetConfig& c, const Tokenizer& tok) : cfg(c) 
   prl = register_module("prl", PrlHead(cfg, C));
   reg1 = register_module("reg1", torch::nn::Linear(d, d));
   reg2 = register_module("reg2", torch::nn::Linear(d, 2));
+  if (variant_has_hops(cfg.variant)) {
+    hop_fb = register_module("hop_fb", torch::nn::Linear(torch::nn::LinearOptions(C + 4 * cfg.B, d).bias(false)));
+    torch::NoGradGuard ng;
+    hop_fb->weight.zero_();  // the hop variants begin without feedback (and from a prl_keype model)
+  }
 }
 
 torch::Tensor SpatialLmImpl::project(const torch::Tensor& F, const torch::Tensor& c) {
@@ -39,7 +44,15 @@ ScanState SpatialLmImpl::prepare(const PointTokens& tokens) {
   return st;
 }
 
-torch::Tensor SpatialLmImpl::run_questions(ScanState& st, const torch::Tensor& ids) { return lm->run_text(ids, st.cache); }
+torch::Tensor SpatialLmImpl::run_questions(ScanState& st, const torch::Tensor& ids, const torch::Tensor& extra) {
+  return lm->run_text(ids, st.cache, extra);
+}
+
+torch::Tensor SpatialLmImpl::hop_feedback(const ScanState& st, const torch::Tensor& j) {
+  auto f = st.props.f.index_select(0, j);                                          // (N,C)
+  auto where = fourier_features(st.props.p.detach().index_select(0, j), cfg.B, cfg.R);  // (N,4B)
+  return hop_fb->forward(torch::cat({f, where}, 1));                               // (N,d)
+}
 
 torch::Tensor SpatialLmImpl::regress(const torch::Tensor& h_loc) {
   return reg2->forward(torch::gelu(reg1->forward(h_loc))) * cfg.R * 0.5;  // (Q,2)

@@ -29,8 +29,11 @@ struct SpatialLmImpl : torch::nn::Module {
   torch::Tensor project(const torch::Tensor& F, const torch::Tensor& c);
   // Point tokens -> the shared per-scan state (prefix, its LM cache, PRL proposals).
   ScanState prepare(const PointTokens& tokens);
-  // ids (Q,T) -> hidden (Q,T,d) with the scan's prefix.
-  torch::Tensor run_questions(ScanState& st, const torch::Tensor& ids);
+  // ids (Q,T) -> hidden (Q,T,d) with the scan's prefix; `extra` (Q,T,d) as LanguageModel::run_text.
+  torch::Tensor run_questions(ScanState& st, const torch::Tensor& ids, const torch::Tensor& extra = {});
+  // Hop variants: proposals j (N) int64 of the scan -> (N,d) = W_fb [f_j, phi(p_j)], the input
+  // the token after a hop's <loc> receives ("this one"). W_fb starts at zero.
+  torch::Tensor hop_feedback(const ScanState& st, const torch::Tensor& j);
   // h_loc (Q,d) -> (Q,2) metres, smooth_l1 variant.
   torch::Tensor regress(const torch::Tensor& h_loc);
 
@@ -44,6 +47,7 @@ struct SpatialLmImpl : torch::nn::Module {
   LanguageModel lm{nullptr};
   PrlHead prl{nullptr};
   torch::nn::Linear reg1{nullptr}, reg2{nullptr};
+  torch::nn::Linear hop_fb{nullptr};  // hop variants only
 };
 TORCH_MODULE(SpatialLm);
 

@@ -5,7 +5,7 @@ sl_add_test(NAME net_tokenizer_tests SOURCES test_tokenizer.cpp test_checkpoint_
             LIBS sl_net nlohmann_json::nlohmann_json LABELS net)
 sl_add_test(NAME net_unit_tests SOURCES test_shapes.cpp test_prl.cpp test_offset.cpp test_checkpoint.cpp
             LIBS sl_net ${TORCH_LIBRARIES} LABELS net)
-sl_add_test(NAME net_train_tests SOURCES test_train_tiny.cpp test_train_resume.cpp LIBS sl_net ${TORCH_LIBRARIES} LABELS net)
+sl_add_test(NAME net_train_tests SOURCES test_train_tiny.cpp test_train_resume.cpp test_train_hops.cpp LIBS sl_net ${TORCH_LIBRARIES} LABELS net)
 if(SL_SANITIZE)  # fewer tiny-training steps under ASan (test_train_tiny.cpp)
   target_compile_definitions(net_train_tests PRIVATE SL_SANITIZED_BUILD=1)
 endif()

@@ -118,4 +118,34 @@ inline SyntheticSet make_synthetic_set(int n_scenes, int n_train, unsigned seed)
   return set;
 }
 
+// Adds one single-step record per box of each scene: "What is in front of the <class> at
+// (x, y)?" with that box as the reference and the nearest other box as the target (the
+// relation word is not checked against the geometry: these records train and test hop
+// readouts, which ground the reference the question names).
+inline void add_reference_records(SyntheticSet& set) {
+  for (const Scene& s : set.scenes) {
+    int nrec = 0;
+    for (const auto& ref : s.boxes) {
+      const Box* tgt = nullptr;
+      for (const auto& b : s.boxes)
+        if (&b != &ref && (!tgt || std::hypot(b.x - ref.x, b.y - ref.y) < std::hypot(tgt->x - ref.x, tgt->y - ref.y)))
+          tgt = &b;
+      if (!tgt) continue;
+      QaRecord r;
+      r.id = s.sample_token + "/single_step/" + std::to_string(nrec++);
+      r.dataset = "sim";
+      r.split = s.split;
+      r.sample_token = s.sample_token;
+      r.task = Task::single_step;
+      r.question = "What is in front of the " + std::string(class_name(ref.cls)) + " at (" + fmt_bin(ref.x) + ", " +
+                   fmt_bin(ref.y) + ")?";
+      r.answer = std::string(class_name(tgt->cls)) + " <loc>";
+      r.target = QaObject{std::string(class_name(tgt->cls)), {tgt->x, tgt->y}, tgt->token};
+      r.reference = QaObject{std::string(class_name(ref.cls)), {ref.x, ref.y}, ref.token};
+      r.relations = {"front"};
+      set.records.push_back(r);
+    }
+  }
+}
+
 }  // namespace model::testing

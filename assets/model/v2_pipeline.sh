@@ -1,0 +1,70 @@
+#!/bin/sh
+# Continuations of the shipped prl_keype checkpoint, one per variant, on the same data and
+# the same number of steps, run side by side on one thread each so that they share the
+# machine equally (commands.md, "Model v2"). Run from the repository root:
+#   assets/model/v2_pipeline.sh [BIN] [WORK]
+# Environment (the values of each recorded run are in commands.md):
+#   VARIANTS   the variants to train (default: the paper's prl_keype and this project's three)
+#   STEPS      optimiser steps of each run (the total, also when resuming)
+#   KEYFRAMES  train keyframes whose questions are used (every k-th of the 7600)
+#   TIME_BUDGET  safety stop per run, seconds
+#   INIT       the model every run starts from
+# Stages as in train_pipeline.sh: a finished one leaves WORK/stages/<name>.done (its command
+# and the sha256 of its outputs) and is skipped; an interrupted training stage resumes exactly
+# from its own checkpoint when the script runs again.
+set -eu
+BIN=${1:-build/app/cli/spatiallidar}
+WORK=${2:-/tmp/slv2}
+VARIANTS=${VARIANTS:-prl_keype prl_keype_offset prl_keype_hops prl_keype_hops_offset}
+STEPS=${STEPS:-5400}
+KEYFRAMES=${KEYFRAMES:-5000}
+TIME_BUDGET=${TIME_BUDGET:-5400}
+INIT=${INIT:-assets/model/spatiallidar_lm.ckpt}
+CFG=assets/model/finetune_config.json
+export OMP_WAIT_POLICY=PASSIVE
+mkdir -p "$WORK/stages"
+
+stage() {
+  name=$1; outputs=$2; shift 2
+  if [ -f "$WORK/stages/$name.done" ]; then echo "== $name: done before, skipped"; return 0; fi
+  echo "== $name: $*"
+  "$@"
+  { echo "$*"; (cd "$WORK" && sha256sum $outputs); } > "$WORK/stages/$name.tmp"
+  mv "$WORK/stages/$name.tmp" "$WORK/stages/$name.done"
+}
+# A training run starts from INIT, or resumes from its own checkpoint when one is there.
+start_flag() { [ -f "$1" ] && echo "--resume $1" || echo "--init $INIT"; }
+
+# The data of the shipped checkpoint, regenerated bit for bit (the hashes equal those in
+# assets/model/stages/).
+stage sim "sim/v1.0-sim/sample.json" \
+  "$BIN" sim --out "$WORK/sim" --scenes 1000 --frames 8 --seed 11 --val-fraction 0.05 --quiet --force
+stage qa "qa.jsonl" \
+  "$BIN" qa --dataroot "$WORK/sim" --out "$WORK/qa.jsonl" --seed 11 --jobs 2 --stats "$WORK/qa_stats.md"
+stage qa_dense "qa_dense.jsonl" \
+  "$BIN" qa --dataroot "$WORK/sim" --out "$WORK/qa_dense.jsonl" --seed 11 --jobs 2 --localization 3 \
+  --object-identification 2 --object-identification-prob 1.0 --single-step 4 --multi-step 4 --maneuver 3 \
+  --stats "$WORK/qa_dense_stats.md"
+stage "subset_$KEYFRAMES" "qa_train_$KEYFRAMES.jsonl" \
+  python3 assets/model/subset_qa.py "$WORK/qa_dense.jsonl" "$WORK/qa.jsonl" "$KEYFRAMES" "$WORK/qa_train_$KEYFRAMES.jsonl"
+
+run() {  # run VARIANT
+  # shellcheck disable=SC2046
+  stage "train_$1" "$1.ckpt" \
+    "$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa_train_$KEYFRAMES.jsonl" --variant "$1" --config "$CFG" \
+    --out "$WORK/$1.ckpt" --export "$WORK/$1.export.ckpt" --max-steps "$STEPS" --epochs 1000 --threads 1 \
+    --save-every 200 --log-every 20 --time-budget "$TIME_BUDGET" --log "$WORK/train_$1.log" --quiet \
+    $(start_flag "$WORK/$1.ckpt")
+}
+pids=""
+for v in $VARIANTS; do
+  run "$v" > "$WORK/run_$v.out" 2>&1 &
+  pids="$pids $!"
+done
+for p in $pids; do wait "$p"; done
+
+for v in $VARIANTS; do
+  stage "eval_$v" "eval_val_$v.json" \
+    "$BIN" eval --checkpoint "$WORK/$v.export.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --split val \
+    --out "$WORK/eval_val_$v.json" --md "$WORK/eval_val_$v.md" --traces "$WORK/traces_val_$v.jsonl"
+done

@@ -1,0 +1,98 @@
+// Hop supervision: a tiny prl_keype_hops model learns to retrieve the reference object its
+// questions name (the first hop readout) on its training scenes, far above the share of
+// proposals that lie on the reference; its answers stay "{class} <loc>" and its traces carry
+// the hop.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+#include <map>
+
+#include "model/net/evaluator.h"
+#include "model/net/inference.h"
+#include "model/net/trainer.h"
+#include "synthetic.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+#ifdef SL_SANITIZED_BUILD
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
+// p inside the box enlarged by 0.5 m along each horizontal axis (P+ of L_con).
+bool on_box(const model::Box& b, const model::Vec2f& p) {
+  const double dx = p[0] - b.x, dy = p[1] - b.y, c = std::cos(b.yaw), s = std::sin(b.yaw);
+  return std::fabs(dx * c + dy * s) <= b.l / 2 + 0.5 && std::fabs(-dx * s + dy * c) <= b.w / 2 + 0.5;
+}
+
+TEST(TrainHops, TinyModelLearnsToRetrieveTheReference) {
+  auto set = model::testing::make_synthetic_set(/*scenes=*/40, /*train=*/40, /*seed=*/23);
+  model::testing::add_reference_records(set);
+  const auto dir = fs::temp_directory_path() / ("sl_net_hops_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  auto cfg = model::tiny_config();
+  cfg.variant = model::Variant::prl_keype_hops;
+  model::TrainOptions opt;
+  opt.out = (dir / "hops.ckpt").string();
+  opt.quiet = true;
+  opt.threads = 1;
+  if (kSanitized) opt.max_steps = 40;
+  model::TrainData data{set.scenes, set.records};
+  model::train_model(cfg, data, opt);
+
+  auto session = model::InferenceSession::load(opt.out);
+  model::EvalOptions eo;
+  eo.split = "train";
+  eo.quiet = true;
+  eo.traces_path = (dir / "traces.jsonl").string();
+  model::evaluate(session, set.scenes, set.records, eo);
+  const auto traces = model::read_traces_jsonl(eo.traces_path);
+  std::map<std::string, const model::QaRecord*> by_id;
+  for (const auto& r : set.records) by_id[r.id] = &r;
+  std::map<std::string, const model::Scene*> scene_of;
+  for (const auto& s : set.scenes) scene_of[s.sample_token] = &s;
+
+  int relational = 0, with_hop = 0, hop_on_ref = 0;
+  double proposals_on_ref = 0;
+  for (const auto& t : traces) {
+    const model::QaRecord* r = by_id.at(t.qa_id);
+    if (r->task != model::Task::single_step) {
+      EXPECT_TRUE(t.hops.empty()) << t.qa_id << ": only questions that name a reference are asked with hops";
+      continue;
+    }
+    ++relational;
+    const model::Scene* s = scene_of.at(r->sample_token);
+    const model::Box* ref = nullptr;
+    for (const auto& b : s->boxes)
+      if (b.token == r->reference->annotation_token) ref = &b;
+    ASSERT_NE(ref, nullptr);
+    int on = 0;
+    for (const auto& p : t.proposals) on += on_box(*ref, p.p);
+    proposals_on_ref += t.proposals.empty() ? 0 : double(on) / double(t.proposals.size());
+    // The answer is SPEC-QA's: the hop's <loc> is internal.
+    EXPECT_EQ(t.answer_text.find("<loc> <loc>"), std::string::npos) << t.qa_id << ": " << t.answer_text;
+    if (t.hops.empty()) continue;
+    ++with_hop;
+    const auto& h = t.hops[0];
+    EXPECT_EQ(h.role, "reference");
+    ASSERT_GE(h.j_star, 0);
+    ASSERT_LT(size_t(h.j_star), t.proposals.size());
+    EXPECT_FALSE(h.top_index.empty());
+    hop_on_ref += on_box(*ref, t.proposals[size_t(h.j_star)].p);
+  }
+  ASSERT_GT(relational, 100);
+  const double chance = proposals_on_ref / relational;
+  const double hit = double(hop_on_ref) / relational;
+  if (kSanitized) return;
+  EXPECT_GT(double(with_hop) / relational, 0.9) << "the model writes its hop readout before the answer";
+  EXPECT_GT(hit, 0.35) << "hop 1 on the reference for " << hop_on_ref << " of " << relational;
+  EXPECT_GT(hit, 3 * chance) << "share of proposals on the reference: " << chance;
+  std::printf("hop 1 on the reference: %d of %d (%.2f); proposals on the reference: %.3f\n", hop_on_ref, relational,
+              hit, chance);
+}
+
+}  // namespace
