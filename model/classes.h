@@ -1,5 +1,5 @@
 // The eight SpatialLiDAR-QA object classes and how dataset categories map onto them.
-// Mapping follows SPEC-QA section 1 (nuScenes detection mapping; KITTI types).
+// Mapping follows docs/qa_rules.md section 1 (nuScenes detection mapping; KITTI types).
 #pragma once
 
 #include <array>

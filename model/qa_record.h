@@ -1,4 +1,4 @@
-// One SpatialLiDAR-QA record (SPEC-QA section 7) and its JSONL reading and writing.
+// One SpatialLiDAR-QA record (docs/qa_rules.md) and its JSONL reading and writing.
 #pragma once
 
 #include <array>

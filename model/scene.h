@@ -1,7 +1,8 @@
 // A LiDAR keyframe in the sensor frame: its points and its annotated boxes.
-// Frame (SPEC-QA section 1): origin at the LiDAR, +x right, +y forward, +z up, metres.
+// Frame (docs/qa_rules.md section 1): origin at the LiDAR, +x right, +y forward, +z up, metres.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -25,6 +26,17 @@ struct Box {
   int num_lidar_pts = 0;
   std::string token;           // sample_annotation token (or the dataset's own box id)
   std::string instance_token;  // same object across keyframes
+
+  // Whether the BEV footprint, enlarged by `margin` along each horizontal axis, holds (px, py).
+  bool contains_xy(double px, double py, double margin = 0) const {
+    const double dx = px - x, dy = py - y, c = std::cos(yaw), s = std::sin(yaw);
+    const double u = c * dx + s * dy, v = -s * dx + c * dy;  // along the length axis, across it
+    return std::fabs(u) <= l / 2 + margin && std::fabs(v) <= w / 2 + margin;
+  }
+  // ... and the height range holds pz.
+  bool contains(double px, double py, double pz) const {
+    return pz >= z - h / 2 && pz <= z + h / 2 && contains_xy(px, py);
+  }
 };
 
 struct Scene {

@@ -1,4 +1,4 @@
-// What one answered query exposes (SPEC-MODEL section 6): the record the viewer draws.
+// What one answered query exposes (docs/traces.md): the record the viewer draws.
 // The network writes it; the debugger and the figures only read it. docs/traces.md is the
 // public description of the file format (versions 1 and 2, scan blocks, hops).
 #pragma once
@@ -26,7 +26,7 @@ struct TraceProposal {
   int members = 0;   // |N(j)|
 };
 
-// The PRL parameters the trace was made with (SPEC-MODEL section 2).
+// The PRL parameters the trace was made with (docs/model.md).
 struct PrlParams {
   float r_agg = 0;  // m, radius of N(j) and N_ref
   float r_nms = 0;  // m, NMS radius between seeds

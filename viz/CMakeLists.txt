@@ -1,7 +1,7 @@
 # viz/: figures as data, one GL renderer, headless OSMesa output.
 #   sl_gl_api        the run-time GL function table (viz/gl_api.h); links no GL provider
 #   sl_imgui_core    Debian's libimgui.a without its imgui_impl_opengl3.o (that object loads
-#                    GL through gl3w + libGL and fails under OSMesa: NOTES-DEPS fact 1)
+#                    GL through gl3w + libGL and fails under OSMesa; viz/README.md)
 #   sl_imgui_gl      Debian's imgui_impl_opengl3.cpp compiled against viz/gl_api.h
 #   sl_viz           builders, layout, fonts, renderer (needs a current context; creates none)
 #   sl_viz_headless  OSMesa context + PNG (libspng); SVG and PDF export (cairo)

@@ -79,7 +79,7 @@ void add_hit_rings(Panel& p, const model::QaRecord& qa, const LayerStyle& st);
 // The prediction p^ (a star) and a dashed line to the true centre when the record has one.
 void add_prediction(Panel& p, const model::QaRecord* qa, const model::Trace& t, const LayerStyle& st);
 
-// ---- the trace (SPEC-MODEL section 2)
+// ---- the trace (docs/model.md)
 // The PRL radii the trace was made with.
 float trace_r_agg(const model::Trace& t);
 float trace_r_nms(const model::Trace& t);

@@ -1,4 +1,4 @@
-// The layers of a trace (SPEC-MODEL section 2): a_i over the point tokens, the M proposals with
+// The layers of a trace (docs/model.md): a_i over the point tokens, the M proposals with
 // alpha_j, j* and r_NMS, p~, the N_ref circle around p_j* and beta_i on its tokens.
 #include <algorithm>
 #include <cmath>

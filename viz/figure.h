@@ -1,4 +1,4 @@
-// A figure as plain data (STYLE.md rule 3): panels of BEV layers in world metres plus the
+// A figure as plain data, separate from drawing it: panels of BEV layers in world metres plus the
 // text that explains them. Builders (figure_builders.h) fill it from a scene, a QA record
 // and a trace; GlRenderer draws it in a window or headless. Nothing here touches GL.
 #pragma once

@@ -1,4 +1,4 @@
-// Builds each figure kind as plain data from a scene, a QA record and a trace (SPEC-MODEL
+// Builds each figure kind as plain data from a scene, a QA record and a trace (docs/model.md
 // section 6), out of the layers of bev_layers.h. No GL here: the result goes to GlRenderer
 // (PNG) or to vector_export.h (SVG, PDF).
 #pragma once

@@ -1,4 +1,4 @@
-// The figures of a trace (SPEC-MODEL sections 2 and 6): a_i over the point tokens, the M
+// The figures of a trace (docs/model.md sections 2 and 6): a_i over the point tokens, the M
 // proposals with alpha_j, and the point attention beta_i on N_ref around p_j*.
 #include <algorithm>
 #include <cmath>

@@ -1,6 +1,7 @@
 // A GL function table filled at run time from a context's loader (glfwGetProcAddress or
 // OSMesaGetProcAddress), so one executable draws in a GLFW window and headless: nothing
-// here links libGL's or libOSMesa's gl* symbols (NOTES-DEPS, "two GL facts", fact 2).
+// here links libGL's or libOSMesa's gl* symbols: both define them, and whichever is linked
+// first would win for the whole process (viz/README.md).
 //
 // Include this header instead of any GL header. After it, `glClear(...)` etc. are macros
 // that call through the calling thread's table; Dear ImGui's imgui_impl_opengl3.cpp is

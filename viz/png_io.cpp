@@ -2,7 +2,7 @@
 // choices measured on the 1024x1024 scene figure (bench_viz_render BM_Png, CPU time) it is
 // the fastest that compresses: 11.6 ms / 188 KiB, against level 0 9.8 ms / 3 MiB, RLE
 // 13.0 ms / 277 KiB, up filter 16.5 ms / 195 KiB, adaptive filters 62 ms / 199 KiB,
-// level 6 31 ms / 146 KiB (stb_image_write: ~90 ms, NOTES-DEPS).
+// level 6 31 ms / 146 KiB (stb_image_write, for comparison: ~90 ms).
 #include <spng.h>
 
 #include <cstdio>

@@ -1,5 +1,5 @@
 // `spatiallidar info`: what a dataroot holds (keyframes per split, boxes per class,
-// eligible boxes of SPEC-QA section 1, points per scan) and every problem found.
+// eligible boxes of docs/qa_rules.md section 1, points per scan) and every problem found.
 // Fatal problems throw (exit 1 via main); skipped keyframes are listed, exit 0.
 #include <algorithm>
 #include <cmath>
@@ -19,7 +19,7 @@ const char* kUsage =
     "usage: spatiallidar info --dataroot D [--format nuscenes|kitti|pcd] [--version V] [--no-points]\n"
     "\n"
     "Prints keyframes per split, boxes per class (and the ignored categories), eligible boxes\n"
-    "(SPEC-QA section 1: mapped class, num_lidar_pts >= 5, |x|,|y| <= 54 m), points per scan\n"
+    "(docs/qa_rules.md section 1: mapped class, num_lidar_pts >= 5, |x|,|y| <= 54 m), points per scan\n"
     "(min / median / max; reads every scan unless --no-points) and every problem found.\n"
     "Exits 1 on a fatal problem (not a dataroot, missing table, unreadable JSON); keyframes\n"
     "that were skipped are listed with the reason and do not change the exit code.\n"
@@ -29,8 +29,8 @@ const char* kUsage =
     "  --version V    nuScenes table folder; found by itself when the dataroot holds one\n"
     "  --no-points    do not read the scans (no points-per-scan line, no scan checks)\n";
 
-constexpr int kMinPoints = 5;     // SPEC-QA section 1 [paper]
-constexpr double kRange = 54.0;   // SPEC-QA section 1 [ours]
+constexpr int kMinPoints = 5;     // docs/qa_rules.md section 1 [paper]
+constexpr double kRange = 54.0;   // docs/qa_rules.md section 1 [ours]
 
 bool eligible(const model::Box& b) {
   return b.cls != model::ObjectClass::none && b.num_lidar_pts >= kMinPoints && std::abs(b.x) <= kRange &&

@@ -1,4 +1,4 @@
-// `spatiallidar qa`: SpatialLiDAR-QA records (SPEC-QA) for every keyframe of a dataroot,
+// `spatiallidar qa`: SpatialLiDAR-QA records (docs/qa_rules.md) for every keyframe of a dataroot,
 // written as JSONL only once the whole run has succeeded, plus Table I-style statistics.
 #include <cstdio>
 #include <filesystem>
@@ -19,7 +19,7 @@ const char* kUsage =
     "usage: spatiallidar qa --dataroot DIR [--version V] [--format nuscenes|kitti] --out qa.jsonl\n"
     "                       [--seed S] [--jobs N] [--shard i/n] [--stats stats.md] [caps...]\n"
     "\n"
-    "Generates the SpatialLiDAR-QA records of SPEC-QA (five tasks, all filters, maneuver\n"
+    "Generates the SpatialLiDAR-QA records of docs/qa_rules.md (five tasks, all filters, maneuver\n"
     "balancing per split) for every LIDAR_TOP keyframe and writes them as JSONL, sorted by\n"
     "(scene, timestamp, sample token), then task, then k. The output does not depend on --jobs,\n"
     "and the files of --shard 0/n .. n-1/n concatenate to the unsharded file. Nothing is\n"
@@ -34,14 +34,14 @@ const char* kUsage =
     "  --shard i/n      only the i-th (0-based) of n contiguous blocks of keyframes\n"
     "  --stats FILE.md  statistics in Markdown, and the same as JSON in FILE.json\n"
     "\n"
-    "caps per keyframe (SPEC-QA section 6 defaults):\n"
+    "caps per keyframe (docs/qa_rules.md section 6 defaults):\n"
     "  --localization N                classes drawn among those that pass (1)\n"
     "  --object-identification N       isolated objects drawn (1) ...\n"
     "  --object-identification-prob P  ... in a keyframe drawn with probability P (0.25)\n"
     "  --single-step N                 valid pairs drawn (1)\n"
     "  --multi-step N                  valid chains drawn (1)\n"
     "  --maneuver N                    maneuvers drawn, at most 3 (1)\n"
-    "  --no-balance                    keep every maneuver record (breaks SPEC-QA balance)\n"
+    "  --no-balance                    keep every maneuver record (breaks docs/qa_rules.md balance)\n"
     "  --all-items                     every valid item of every task (dense training QA; the\n"
     "                                  maneuver balance still applies unless --no-balance)\n";
 

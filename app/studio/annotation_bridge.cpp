@@ -156,7 +156,7 @@ class StoreBridge : public AnnotationBridge {
 #else
     (void)i;
     (void)scene;
-    return {"SPEC-QA re-check not built (model/qa check missing)"};
+    return {"docs/qa_rules.md re-check not built (model/qa check missing)"};
 #endif
   }
 

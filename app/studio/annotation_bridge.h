@@ -48,7 +48,7 @@ class AnnotationBridge {
 
   // Writes the corrected QA file (records with their label status); throws naming the path.
   virtual void export_qa(const std::string& path) const = 0;
-  // The SPEC-QA rules the (corrected) record breaks on `scene`; empty when it passes.
+  // The docs/qa_rules.md rules the (corrected) record breaks on `scene`; empty when it passes.
   virtual std::vector<std::string> check_rules(int index, const model::Scene& scene) const = 0;
 };
 

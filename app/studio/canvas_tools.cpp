@@ -19,10 +19,7 @@ const model::Box* box_at(const model::Scene& scene, double wx, double wy) {
   const model::Box* best = nullptr;
   double best_area = 1e18;
   for (const auto& b : scene.boxes) {
-    // Into the box frame: u along the length axis (yaw), v across.
-    const double dx = wx - b.x, dy = wy - b.y, c = std::cos(b.yaw), s = std::sin(b.yaw);
-    const double u = c * dx + s * dy, v = -s * dx + c * dy;
-    if (std::abs(u) <= b.l * 0.5 && std::abs(v) <= b.w * 0.5 && b.l * b.w < best_area) {
+    if (b.contains_xy(wx, wy) && b.l * b.w < best_area) {
       best = &b;
       best_area = b.l * b.w;  // the smallest box wins where boxes overlap
     }

@@ -61,7 +61,8 @@ LiveAnswer LiveModel::answer(const model::Scene& scene, const std::string& quest
   impl_->session.encode(scene);
   auto t1 = clock::now();
   try {
-    out.trace = impl_->session.answer(question, qa_id);
+    const std::string asked = impl_->session.tokenizer().snap_coordinates(question, &out.snapped);
+    out.trace = impl_->session.answer(asked, qa_id);
   } catch (const model::UnknownWordsError& e) {
     throw LiveError(e.what(), e.words());
   }

@@ -18,6 +18,9 @@ struct LiveAnswer {
   double encode_ms = 0;   // 0 when the scan's encoding came from the cache
   double answer_ms = 0;
   bool encoding_cached = false;
+  // Coordinates of the question that were off the model's 0.25 m grid and were snapped to it
+  // before asking ("-7.11 -> -7.00").
+  std::vector<std::string> snapped;
 };
 
 class LiveModel {

@@ -1,6 +1,6 @@
 // Annotation: mark the selected record verified / wrong / ambiguous with a note, correct its
 // target by clicking a box, change the class, flip a maneuver label, edit the question; the
-// corrected record is re-checked against the SPEC-QA rules and what it breaks is listed.
+// corrected record is re-checked against the docs/qa_rules.md rules and what it breaks is listed.
 // Every change goes through AnnotationBridge, which journals it before it is shown as saved.
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -107,9 +107,9 @@ void draw_annotate_panel(AppState& s, const ScreenRect& r) {
   }
   ImGui::Separator();
   if (in.rule_violations.empty()) {
-    ImGui::TextColored({0.0f, 0.55f, 0.35f, 1.0f}, "Passes the SPEC-QA rules on this scan.");
+    ImGui::TextColored({0.0f, 0.55f, 0.35f, 1.0f}, "Passes the docs/qa_rules.md rules on this scan.");
   } else {
-    ImGui::TextColored({0.8f, 0.2f, 0.0f, 1.0f}, "Breaks %zu SPEC-QA rule(s):", in.rule_violations.size());
+    ImGui::TextColored({0.8f, 0.2f, 0.0f, 1.0f}, "Breaks %zu docs/qa_rules.md rule(s):", in.rule_violations.size());
     for (const auto& v : in.rule_violations) {
       ImGui::Bullet();
       ImGui::TextWrapped("%s", v.c_str());

@@ -55,6 +55,12 @@ void side_result(AppState& s, int side) {
                                     trace->fallback ? " (p~ kept)" : "");
     ImGui::Text("time: encode %s%.1f ms, answer %.1f ms", timing.encoding_cached ? "(cached) " : "", timing.encode_ms,
                 timing.answer_ms);
+    if (!timing.snapped.empty()) {
+      std::string note = "snapped to the model's 0.25 m grid:";
+      for (const auto& c : timing.snapped) note += " " + c;
+      ImGui::TextWrapped("%s", note.c_str());
+      s.ui_map.note_last_item(item_name("live_snapped", side), note);
+    }
   } else if (const model::Trace* t = side_trace(s, side)) {
     ImGui::TextWrapped("trace file: %s", t->answer_text.c_str());
   }

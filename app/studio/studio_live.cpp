@@ -131,7 +131,12 @@ std::string live_summary(const AppState& s, int side) {
   line += buf;
   std::snprintf(buf, sizeof buf, "; encode %s%.1f ms, answer %.1f ms", timing.encoding_cached ? "(cached) " : "",
                 timing.encode_ms, timing.answer_ms);
-  return line + buf;
+  line += buf;
+  if (!timing.snapped.empty()) {
+    line += "; snapped to the 0.25 m grid:";
+    for (const auto& c : timing.snapped) line += " " + c;
+  }
+  return line;
 }
 
 }  // namespace app

@@ -1,5 +1,5 @@
 #!/bin/sh
-# Ablation of the four variants (SPEC-MODEL section 4) with one equal budget: the same
+# Ablation of the four variants (docs/model.md) with one equal budget: the same
 # pretrained encoder and config, the same training subset (subset_qa.py: the train records of
 # 1200 keyframes of the dense training QA file), STEPS optimiser steps of 4 scans each on one
 # thread, then eval on every val record of the evaluation QA file. The variants run one after

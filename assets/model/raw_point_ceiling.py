@@ -17,7 +17,7 @@ import sys
 
 import numpy as np
 
-CLASS_LABELS = {  # SPEC-QA class -> nuScenes lidarseg category indices
+CLASS_LABELS = {  # docs/qa_rules.md class -> nuScenes lidarseg category indices
     'car': [17], 'truck': [23], 'bus': [15, 16], 'trailer': [22], 'construction_vehicle': [18],
     'pedestrian': [2, 3, 4, 6], 'bicycle': [14], 'motorcycle': [21], 'barrier': [9], 'traffic_cone': [12]}
 R_AGG = 2.5

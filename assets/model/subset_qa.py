@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """Training subset for the ablation: the train records of every k-th train keyframe (sorted
 sample tokens) so that N keyframes remain, plus every val record of a second QA file (the
-evaluation file with SPEC-QA's default caps).
+evaluation file with the QA rules' default caps).
 usage: subset_qa.py TRAIN_QA.jsonl EVAL_QA.jsonl N OUT.jsonl"""
 import json
 import sys

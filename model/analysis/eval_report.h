@@ -1,4 +1,4 @@
-// The paper's tables over answered queries (SPEC-MODEL section 5), torch-free: accuracy within
+// The paper's tables over answered queries (docs/model.md), torch-free: accuracy within
 // 0.5 / 1 / 2 m for the coordinate tasks, exact match for classes and maneuvers, the failure
 // taxonomy and the PRL ceiling. `eval` adds its model's queries here as it answers them, and
 // `score` adds the queries of anyone's traces file: one code path, the same numbers.

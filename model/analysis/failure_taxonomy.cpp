@@ -25,11 +25,7 @@ bool is_positive_proposal(const Vec2f& p, const std::array<double, 2>& centre, c
     double dx = static_cast<double>(p[0]) - centre[0], dy = static_cast<double>(p[1]) - centre[1];
     return std::hypot(dx, dy) <= kPositiveRadius;
   }
-  // Into the box frame: u along the length axis (yaw), v across it.
-  double dx = static_cast<double>(p[0]) - box->x, dy = static_cast<double>(p[1]) - box->y;
-  double c = std::cos(box->yaw), s = std::sin(box->yaw);
-  double u = c * dx + s * dy, v = -s * dx + c * dy;
-  return std::abs(u) <= box->l / 2 + kPositiveBoxMargin && std::abs(v) <= box->w / 2 + kPositiveBoxMargin;
+  return box->contains_xy(p[0], p[1], kPositiveBoxMargin);
 }
 
 FailureAnalysis classify_failure(const QaRecord& record, const Trace& trace, const Box* target_box) {

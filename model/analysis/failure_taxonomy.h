@@ -3,7 +3,7 @@
 //
 // P+ = proposals j whose centre p_j lies inside the target box enlarged by 0.5 m along each
 // horizontal axis (its own l and w axes), or within 2.0 m of the target centre when the box is
-// unknown (SPEC-MODEL section 3, the positives of L_con). Boundaries count as inside.
+// unknown (docs/model.md, the positives of L_con). Boundaries count as inside.
 // A query is a localization failure when p^ is more than kRefineTolerance from the target centre:
 //   proposal miss    P+ is empty: no proposal was near the target at all;
 //   retrieval miss   P+ is not empty but j* is not in P+ (the alpha rank of the best one is kept);

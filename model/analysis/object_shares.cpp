@@ -7,12 +7,8 @@
 namespace model {
 
 bool on_annotated_object(const Scene& scene, const Vec2f& xy, double margin) {
-  for (const Box& b : scene.boxes) {
-    const double dx = xy[0] - b.x, dy = xy[1] - b.y;
-    const double c = std::cos(b.yaw), s = std::sin(b.yaw);
-    const double lx = dx * c + dy * s, ly = -dx * s + dy * c;
-    if (std::fabs(lx) <= b.l / 2 + margin && std::fabs(ly) <= b.w / 2 + margin) return true;
-  }
+  for (const Box& b : scene.boxes)
+    if (b.contains_xy(xy[0], xy[1], margin)) return true;
   return false;
 }
 

@@ -1,7 +1,7 @@
 // How close PRL's coordinate could come at best, given the point tokens of a scan: the
 // "ceiling" that tells a geometry limit from a model error.
 //
-// p^ = sum_{i in N_ref} beta_i c_i (SPEC-MODEL section 2) is a convex combination of the N_ref
+// p^ = sum_{i in N_ref} beta_i c_i (docs/model.md) is a convex combination of the N_ref
 // token centres, so no beta can put p^ outside their convex hull. A LiDAR sees only the faces
 // of an object turned towards it, so the hull often stops short of the box centre; the
 // distance from the target centre to that hull is the smallest error any beta can reach.

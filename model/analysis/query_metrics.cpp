@@ -32,7 +32,7 @@ QueryMetrics compute_query_metrics(const QaRecord& record, const Trace* trace, d
   bool correct = true;
   if (is_coordinate_task(record.task) && record.target) {
     if (trace->pred_xy) {
-      // Geometry in double from the stored values, as the QA rules do (SPEC-QA section 1).
+      // Geometry in double from the stored values, as the QA rules do (docs/qa_rules.md section 1).
       double dx = static_cast<double>((*trace->pred_xy)[0]) - record.target->xy[0];
       double dy = static_cast<double>((*trace->pred_xy)[1]) - record.target->xy[1];
       m.error_m = std::hypot(dx, dy);

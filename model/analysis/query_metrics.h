@@ -1,4 +1,4 @@
-// Per-query measurements of one answered QA record (SPEC-MODEL section 5): the error of p^
+// Per-query measurements of one answered QA record (docs/model.md): the error of p^
 // against the target centre, hits within 0.5 / 1 / 2 m, class and yes/no exact match, and the
 // target's distance from the ego (the sensor origin).
 #pragma once
@@ -10,7 +10,7 @@
 
 namespace model {
 
-// The thresholds of SPEC-MODEL section 5; a query is a hit at r when error <= r.
+// The thresholds of docs/model.md; a query is a hit at r when error <= r.
 constexpr double kHitRadii[3] = {0.5, 1.0, 2.0};
 
 // localization, single_step, multi_step: the answer holds a coordinate (<loc>).

@@ -1,5 +1,5 @@
 // Accuracy over the rows of the triage view, per task, as the paper's tables count it
-// (SPEC-MODEL section 5): share within 0.5 / 1 / 2 m for coordinate tasks, exact match of the
+// (docs/model.md): share within 0.5 / 1 / 2 m for coordinate tasks, exact match of the
 // class word and of yes/no; plus mean and median error. For the header line above the table.
 #pragma once
 

@@ -2,7 +2,7 @@
 // Tables are parsed one at a time in dependency order and only the fields needed are
 // kept (sample_data: LIDAR_TOP keyframes; ego_pose: the poses they use; annotations go
 // straight into boxes), so trainval fits in a few hundred MB.
-// Frame (SPEC-QA section 1): p_ego = q_ego^-1 (p - t_ego), p_sensor = q_cs^-1 (p_ego - t_cs).
+// Frame (docs/qa_rules.md section 1): p_ego = q_ego^-1 (p - t_ego), p_sensor = q_cs^-1 (p_ego - t_cs).
 #include <algorithm>
 #include <cmath>
 #include <filesystem>

@@ -69,7 +69,7 @@ void kitti_points_to_project_frame(std::vector<LidarPoint>& points);
 
 // <name>.boxes.json: [{"class" | "category", "x","y","z","l","w","h","yaw", "token",
 // optional "num_lidar_pts", optional "instance_token"}]. "class" must be one of the eight
-// SPEC-QA classes or "none"; "category" is a nuScenes category name (unmapped -> none).
+// docs/qa_rules.md classes or "none"; "category" is a nuScenes category name (unmapped -> none).
 // Boxes without num_lidar_pts get -1 (the loader counts them from the scan).
 std::vector<Box> parse_pcd_boxes_json(std::string_view text, const std::string& path,
                                       const std::string& default_token_prefix);

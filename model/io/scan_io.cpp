@@ -48,14 +48,8 @@ std::vector<LidarPoint> parse_scan_bin(std::string_view bytes, const std::string
 }
 
 int count_points_in_box(const std::vector<LidarPoint>& points, const Box& b) {
-  const double c = std::cos(b.yaw), s = std::sin(b.yaw);
-  const double hl = b.l / 2, hw = b.w / 2, z_lo = b.z - b.h / 2, z_hi = b.z + b.h / 2;
   int n = 0;
-  for (const LidarPoint& p : points) {
-    double dx = p.x - b.x, dy = p.y - b.y;
-    double lx = dx * c + dy * s, ly = -dx * s + dy * c;
-    if (std::abs(lx) <= hl && std::abs(ly) <= hw && p.z >= z_lo && p.z <= z_hi) ++n;
-  }
+  for (const LidarPoint& p : points) n += b.contains(p.x, p.y, p.z);
   return n;
 }
 

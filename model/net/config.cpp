@@ -31,7 +31,7 @@ std::optional<Variant> variant_from_name(const std::string& name) {
 
 // The shipped size: what these 2 shared cores can pretrain, train and evaluate in the time
 // the project had (docs/model.md). NetConfig{} keeps the larger original sizes; the PRL,
-// loss and schedule values of SPEC-MODEL are the same in both.
+// loss and schedule values of docs/model.md are the same in both.
 NetConfig default_config() {
   NetConfig c;
   c.grid_size = 0.6f;

@@ -1,4 +1,4 @@
-// SpatialLiDAR-LM hyper-parameters (SPEC-MODEL sections 1-4) as a plain struct, torch-free.
+// SpatialLiDAR-LM hyper-parameters (docs/model.md sections 1-4) as a plain struct, torch-free.
 // A checkpoint stores its NetConfig as JSON so a loaded model is rebuilt exactly.
 #pragma once
 
@@ -9,7 +9,7 @@
 
 namespace model {
 
-// How the coordinate of a grounded answer is produced (SPEC-MODEL section 4, Table III).
+// How the coordinate of a grounded answer is produced (docs/model.md, Table III).
 // This project's variants beyond the paper (docs/model.md), each prl_keype plus:
 //  prl_keype_offset       a learned, bounded offset that lets p^ leave the convex hull of N_ref;
 //  prl_keype_hops         a supervised <loc> readout per hop (reference, intermediate) before
@@ -53,7 +53,7 @@ struct NetConfig {
   int max_text_len = 48;                // question + answer tokens
   int fourier_bands_c = 6;              // Fourier features of c_i added at the projector
 
-  // --- PRL (SPEC-MODEL section 2) ---
+  // --- PRL (docs/model.md) ---
   int M = 96;
   float r_nms = 2.0f;
   float r_agg = 2.5f;
@@ -66,7 +66,7 @@ struct NetConfig {
   // component of the offset lies within [-offset_bound, offset_bound] metres.
   float offset_bound = 3.0f;
 
-  // --- losses (SPEC-MODEL section 3) ---
+  // --- losses (docs/model.md) ---
   float lambda_prl = 0.5f;
   float lambda_con = 0.5f;
   float tau = 0.07f;

@@ -1,4 +1,4 @@
-// Evaluation of a checkpoint on QA records (SPEC-MODEL section 5): accuracy within 0.5 / 1 /
+// Evaluation of a checkpoint on QA records (docs/model.md): accuracy within 0.5 / 1 /
 // 2 m for the coordinate tasks, exact match for classes and maneuvers, mean per-query latency
 // at batch 1 (scan already encoded), mean scan encoding time and peak memory. Torch-free.
 #pragma once

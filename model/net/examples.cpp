@@ -30,8 +30,7 @@ LocTarget loc_target(const QaObject& o, const Scene* scene) {
     for (const auto& b : scene->boxes)
       if (b.token == o.annotation_token) {
         t.has_box = true;
-        t.box = {static_cast<float>(b.x), static_cast<float>(b.y), static_cast<float>(b.l), static_cast<float>(b.w),
-                 static_cast<float>(b.yaw)};
+        t.box = b;
         break;
       }
   return t;
@@ -105,10 +104,7 @@ bool is_positive(const LocTarget& t, float px, float py, float margin, float rad
     float dx = px - t.xy[0], dy = py - t.xy[1];
     return dx * dx + dy * dy <= radius * radius;
   }
-  const float dx = px - t.box[0], dy = py - t.box[1];
-  const float c = std::cos(t.box[4]), s = std::sin(t.box[4]);
-  const float along = dx * c + dy * s, across = -dx * s + dy * c;
-  return std::fabs(along) <= t.box[2] / 2 + margin && std::fabs(across) <= t.box[3] / 2 + margin;
+  return t.box.contains_xy(px, py, margin);
 }
 
 bool is_positive(const QuestionExample& ex, float px, float py, float margin, float radius) {

@@ -19,7 +19,7 @@ namespace model {
 struct LocTarget {
   std::array<float, 2> xy{};
   bool has_box = false;
-  std::array<float, 5> box{};  // cx, cy, l, w, yaw
+  Box box;  // where has_box
 };
 
 // A hop readout of the hop variants: a <loc> of the model's own output sequence, before the
@@ -40,7 +40,7 @@ struct QuestionExample {
   bool grounded = false;     // the answer holds a coordinate
   std::array<float, 2> gt_xy{};
   bool has_box = false;      // target box found in the scene (for P+ of L_con)
-  std::array<float, 5> box{};  // cx, cy, l, w, yaw
+  Box box;
   int answer_class = -1;     // class index of the answer word, -1 where none
   // Hop variants, relational records: one readout per object the question names on the way to
   // the target, in order. The input is then "<bos> q <sep> <loc>_ref [<loc>_mid] answer".

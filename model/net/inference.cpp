@@ -136,7 +136,7 @@ Trace InferenceSession::answer(const std::string& question, const std::string& q
     if (next == m.tok.loc_id()) loc_pos.push_back(static_cast<int>(ids.size()) - 1);
   }
   torch::Tensor h_loc = h_locs.empty() ? torch::Tensor() : h_locs.back();
-  // The hops are internal: the answer is what follows them, as SPEC-QA writes it.
+  // The hops are internal: the answer is what follows them, as docs/qa_rules.md writes it.
   if (tr.hops.size() == h_locs.size() && !tr.hops.empty()) tr.hops.pop_back();  // the last <loc> is the answer
   size_t hop_locs = tr.hops.size();
   for (auto it = gen.begin(); it != gen.end() && hop_locs > 0;)

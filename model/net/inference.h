@@ -1,5 +1,5 @@
 // The torch-free face of SpatialLiDAR-LM: load a checkpoint, encode a scan once, answer
-// any number of questions on it, each answer with its trace (SPEC-MODEL section 6).
+// any number of questions on it, each answer with its trace (docs/traces.md).
 // The studio and `render --checkpoint` use only this header; libtorch stays in the .cpp.
 #pragma once
 

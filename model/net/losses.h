@@ -1,4 +1,4 @@
-// The training objective for one scan and its questions (SPEC-MODEL section 3):
+// The training objective for one scan and its questions (docs/model.md):
 // L = L_LM + lambda_PRL * (SmoothL1(p^, p_gt) + lambda_con * L_con); smooth_l1 regresses
 // from h_loc instead; language_ce has only L_LM (coordinates are bin tokens).
 #pragma once

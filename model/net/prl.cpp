@@ -78,7 +78,7 @@ PrlHeadImpl::PrlHeadImpl(const NetConfig& c, int C) : cfg(c), key_pe(variant_use
   W_q = register_module("W_q", torch::nn::Linear(torch::nn::LinearOptions(cfg.d_model, cfg.d_attn).bias(false)));
   W_k = register_module("W_k", torch::nn::Linear(torch::nn::LinearOptions(C, cfg.d_attn).bias(false)));
   W_k2 = register_module("W_k2", torch::nn::Linear(torch::nn::LinearOptions(C, cfg.d_attn).bias(false)));
-  // Key PE: W_p starts at zero so prl_keype begins as prl (SPEC-MODEL section 2).
+  // Key PE: W_p starts at zero so prl_keype begins as prl (docs/model.md).
   W_p = register_module("W_p", torch::nn::Linear(torch::nn::LinearOptions(4 * cfg.B, cfg.d_attn).bias(false)));
   if (variant_has_offset(cfg.variant)) {
     off1 = register_module("off1", torch::nn::Linear(cfg.d_model + C + 4 * cfg.B, cfg.d_model));

@@ -1,4 +1,4 @@
-// Point-Retrieved Localization (SPEC-MODEL section 2): query-independent proposals from the
+// Point-Retrieved Localization (docs/model.md): query-independent proposals from the
 // point tokens (a_i, NMS seeds o_j, aggregation to f_j, p_j), then per query a proposal-level
 // attention alpha over keys k_j (with or without Key PE) and a point-level refinement beta
 // over N_ref around p_{j*}.

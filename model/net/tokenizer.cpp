@@ -12,7 +12,7 @@ namespace model {
 
 namespace {
 
-// Every word of the SPEC-QA section 5 templates and answers (lower-cased), plus punctuation.
+// Every word of the docs/qa_rules.md section 5 templates and answers (lower-cased), plus punctuation.
 const char* const kTemplateWords[] = {
     "what", "where", "is", "the", "closest", "to", "ego", "vehicle", "object", "at",
     "in", "front", "of", "behind", "left", "right", "can", "continue", "straight", "change",
@@ -124,6 +124,35 @@ TokenizeResult Tokenizer::tokenize(const std::string& text) const {
       r.ids.push_back(id);
   }
   return r;
+}
+
+std::string Tokenizer::snap_coordinates(const std::string& text, std::vector<std::string>* changes) const {
+  std::string out;
+  size_t i = 0;
+  while (i < text.size()) {
+    const unsigned char ch = static_cast<unsigned char>(text[i]);
+    if (std::isspace(ch) || is_punct(text[i])) {
+      out += text[i++];
+      continue;
+    }
+    size_t j = i;
+    while (j < text.size() && !std::isspace(static_cast<unsigned char>(text[j])) && !is_punct(text[j])) ++j;
+    std::string word = text.substr(i, j - i);
+    std::string stop;  // a full stop after a number stays a full stop
+    double v;
+    if (word.size() > 1 && word.back() == '.' && !parse_number(word, v)) {
+      word.pop_back();
+      stop = ".";
+    }
+    if (parse_number(word, v) && id_of(word) < 0) {
+      const std::string snapped = this->word(bin_id(v));
+      if (changes) changes->push_back(word + " -> " + snapped);
+      word = snapped;
+    }
+    out += word + stop;
+    i = j;
+  }
+  return out;
 }
 
 std::vector<int> Tokenizer::encode(const std::string& text) const {

@@ -1,4 +1,4 @@
-// The closed vocabulary of SpatialLiDAR-LM (SPEC-MODEL section 1) and its tokenizer.
+// The closed vocabulary of SpatialLiDAR-LM (docs/model.md) and its tokenizer.
 // Words outside the vocabulary are reported by name, never guessed; torch-free.
 #pragma once
 
@@ -24,7 +24,7 @@ struct TokenizeResult {
 };
 
 // Vocabulary layout: specials, template words and punctuation, the 8 class names,
-// 433 coordinate-bin tokens (-54.00 .. 54.00 in 0.25 m steps, SPEC-QA section 2).
+// 433 coordinate-bin tokens (-54.00 .. 54.00 in 0.25 m steps, docs/qa_rules.md section 2).
 class Tokenizer {
  public:
   static constexpr int kNumBins = 433;
@@ -41,7 +41,11 @@ class Tokenizer {
   TokenizeResult tokenize(const std::string& text) const;
   // Same, but throws UnknownWordsError when anything is unknown.
   std::vector<int> encode(const std::string& text) const;
-  // Words joined back into text ("truck <loc>", "(3.25, -10.50)" spacing as in SPEC-QA).
+  // `text` with every number that is not a bin token (off the 0.25 m grid, or beyond +-54 m)
+  // replaced by its nearest bin ("-7.11" -> "-7.00", "60" -> "54.00", the rounding of
+  // docs/qa_rules.md section 2); each change is appended to `changes` as "-7.11 -> -7.00".
+  std::string snap_coordinates(const std::string& text, std::vector<std::string>* changes) const;
+  // Words joined back into text ("truck <loc>", "(3.25, -10.50)" spacing as in docs/qa_rules.md).
   std::string decode(const std::vector<int>& ids) const;
 
   int id_of(const std::string& word) const;  // -1 when unknown
@@ -54,7 +58,7 @@ class Tokenizer {
   int loc_id() const { return loc_; }
 
   bool is_bin(int id) const { return id >= bin0_ && id < bin0_ + kNumBins; }
-  int bin_id(double v) const;           // nearest bin of v, clamped to +-54 m (SPEC-QA q(v))
+  int bin_id(double v) const;           // nearest bin of v, clamped to +-54 m (docs/qa_rules.md q(v))
   double bin_value(int id) const;       // metres of a bin token
   bool is_class(int id) const { return id >= class0_ && id < class0_ + 8; }
   int class_id(int class_index) const { return class0_ + class_index; }
@@ -66,7 +70,7 @@ class Tokenizer {
   int class0_ = 0, bin0_ = 0;
 };
 
-// SPEC-QA section 2: "3.25", "-0.50", "0.00" (never "-0.00").
+// docs/qa_rules.md section 2: "3.25", "-0.50", "0.00" (never "-0.00").
 std::string format_bin_value(double v);
 
 }  // namespace model

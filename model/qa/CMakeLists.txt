@@ -1,4 +1,4 @@
-# model/qa: the SpatialLiDAR-QA generator (SPEC-QA) inside sl_model.
+# model/qa: the SpatialLiDAR-QA generator (docs/qa_rules.md) inside sl_model.
 set(qa_sources
   geometry.cpp eligible.cpp pair_rule.cpp tasks.cpp rng.cpp sampling.cpp balance.cpp
   stats.cpp generator.cpp check.cpp)

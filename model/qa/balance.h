@@ -1,4 +1,4 @@
-// Maneuver balancing (SPEC-QA section 5): within each split and maneuver keep as many
+// Maneuver balancing (docs/qa_rules.md section 5): within each split and maneuver keep as many
 // `yes` as `no` records, dropping a seeded random subset of the larger group.
 //
 // The decision must not depend on which shard saw which record, so it is made over the

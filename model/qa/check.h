@@ -1,4 +1,4 @@
-// Re-checks one QA record against the SPEC-QA rules on its scene: the same rules as
+// Re-checks one QA record against the docs/qa_rules.md rules on its scene: the same rules as
 // shared/tools/check_qa.py's check_record, for the studio's annotation re-check.
 #pragma once
 

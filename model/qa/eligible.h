@@ -1,4 +1,4 @@
-// The eligible objects of a keyframe (SPEC-QA section 1): mapped class, >= 5 LiDAR points,
+// The eligible objects of a keyframe (docs/qa_rules.md section 1): mapped class, >= 5 LiDAR points,
 // centre inside the +-54 m square. Every rule sees only these; the others are neither
 // candidates nor obstacles.
 #pragma once

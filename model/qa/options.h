@@ -1,4 +1,4 @@
-// How many records of each task the generator draws per keyframe (SPEC-QA section 6).
+// How many records of each task the generator draws per keyframe (docs/qa_rules.md section 6).
 // Defaults are the spec's; every field is a `spatiallidar qa` flag.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The valid single-step pair (r, D) -> t of SPEC-QA section 4 and the multi-step chain
+// The valid single-step pair (r, D) -> t of docs/qa_rules.md section 4 and the multi-step chain
 // (r, D1) -> m, (m, D2) -> t of section 5, over the eligible objects of one keyframe.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The fixed numbers and names of SpatialLiDAR-QA (SPEC-QA sections 1-5).
+// The fixed numbers and names of SpatialLiDAR-QA (docs/qa_rules.md sections 1-5).
 // Every constant here is part of the contract that shared/tools/check_qa.py checks.
 #pragma once
 

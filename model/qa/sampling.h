@@ -1,4 +1,4 @@
-// Per-keyframe sampling (SPEC-QA section 6): which qualifying items of each task become
+// Per-keyframe sampling (docs/qa_rules.md section 6): which qualifying items of each task become
 // records. Each task draws from its own stream seeded by (run seed, sample token, task),
 // so a keyframe's records never depend on thread count, shard or file order.
 #pragma once

@@ -1,4 +1,4 @@
-// Task rules and record templates (SPEC-QA section 5). Templates are exact strings:
+// Task rules and record templates (docs/qa_rules.md section 5). Templates are exact strings:
 // {class} keeps its underscore, coordinates are q(v) with two decimals.
 #include "model/qa/tasks.h"
 

@@ -1,4 +1,4 @@
-// The five tasks of SPEC-QA section 5: which items of a keyframe qualify, and the record
+// The five tasks of docs/qa_rules.md section 5: which items of a keyframe qualify, and the record
 // each one becomes, with the exact question and answer templates.
 #pragma once
 

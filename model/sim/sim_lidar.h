@@ -1,6 +1,6 @@
 // Ray-cast model of nuScenes' 32-beam LIDAR_TOP: every ray keeps its nearest hit over the
 // ground plane and all solids (true occlusion), found through per-azimuth bins of solids
-// sorted by distance. Sensor frame (SPEC-QA section 1): +x right, +y forward, +z up.
+// sorted by distance. Sensor frame (docs/qa_rules.md section 1): +x right, +y forward, +z up.
 #pragma once
 
 #include <cstdint>

@@ -14,7 +14,7 @@ constexpr const char* kKindNames[kNumEditKinds] = {"set_label", "correct_target"
 }
 
 std::string localization_question(const std::string& cls) {
-  return "Where is the closest " + cls + " to the ego vehicle?";  // SPEC-QA section 5
+  return "Where is the closest " + cls + " to the ego vehicle?";  // docs/qa_rules.md section 5
 }
 
 // Keeps the answer, and a localization question still in template form, in step with the class.
@@ -56,7 +56,7 @@ RecordState with_target_box(const RecordState& s, const model::Box& box) {
   const model::QaRecord& r = s.record;
   if (r.task == model::Task::maneuver) refuse(r, "a maneuver record has no target to correct");
   if (box.cls == model::ObjectClass::none)
-    refuse(r, "box " + box.token + " is a '" + box.category + "', a category SPEC-QA ignores; pick a box of one of the eight classes");
+    refuse(r, "box " + box.token + " is a '" + box.category + "', a category docs/qa_rules.md ignores; pick a box of one of the eight classes");
   if (box.token.empty()) refuse(r, "the picked box has no annotation token");
   RecordState out = s;
   std::string new_cls(model::class_name(box.cls));
@@ -69,7 +69,7 @@ RecordState with_target_box(const RecordState& s, const model::Box& box) {
 RecordState with_class(const RecordState& s, model::ObjectClass cls) {
   const model::QaRecord& r = s.record;
   if (!r.target) refuse(r, "the record has no target whose class could change");
-  if (cls == model::ObjectClass::none) refuse(r, "expected one of the eight SPEC-QA classes");
+  if (cls == model::ObjectClass::none) refuse(r, "expected one of the eight docs/qa_rules.md classes");
   RecordState out = s;
   std::string new_cls(model::class_name(cls));
   out.record.target->cls = new_cls;

@@ -74,7 +74,7 @@ class AnnotationStore {
   // seq of the last durable entry: everything up to it survives a crash.
   int64_t saved_seq() const { return last_seq_; }
 
-  // The rules of SPEC-QA the record i breaks on `scene` (its keyframe), as `checker` names them.
+  // The rules of docs/qa_rules.md the record i breaks on `scene` (its keyframe), as `checker` names them.
   std::vector<std::string> recheck(size_t i, const model::Scene& scene, const RecordChecker& checker) const;
 
   // Writes every record in its current state with "label_status" and "label_note" added, via a

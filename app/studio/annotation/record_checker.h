@@ -1,4 +1,4 @@
-// The SPEC-QA re-check the studio runs after an edit, behind a function type so the store and
+// The docs/qa_rules.md re-check the studio runs after an edit, behind a function type so the store and
 // its tests do not depend on the QA generator (tests pass a fake).
 #pragma once
 

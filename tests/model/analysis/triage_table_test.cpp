@@ -149,7 +149,7 @@ TEST(TriageTable, SortByOtherColumns) {
   EXPECT_EQ(fx.view({}, {TriageColumn::cls, true}), (std::vector<int>{3, 0, 2, 1, 4}));
   EXPECT_EQ(fx.view({}, {TriageColumn::id, false}), (std::vector<int>{2, 4, 3, 1, 0}));
   EXPECT_EQ(fx.view({}, {TriageColumn::record, false}), (std::vector<int>{4, 3, 2, 1, 0}));
-  // Tasks in SPEC-QA order; ties keep record order.
+  // Tasks in docs/qa_rules.md order; ties keep record order.
   EXPECT_EQ(fx.view({}, {TriageColumn::task, true}), (std::vector<int>{0, 3, 1, 2, 4}));
   EXPECT_EQ(fx.view({}, {TriageColumn::label, true}), (std::vector<int>{2, 3, 0, 1, 4}));
   EXPECT_EQ(fx.view({}, {TriageColumn::hit_2, false}), (std::vector<int>{0, 2, 1, 3, 4}));

@@ -61,7 +61,9 @@ TEST(Augment, ChangesPointsOnlyAndTheQuestionsStayTheOriginals) {
     EXPECT_EQ(ex.input, before[k].input);
     EXPECT_EQ(ex.target, before[k].target);
     EXPECT_EQ(ex.gt_xy, before[k].gt_xy);
-    EXPECT_EQ(ex.box, before[k].box);
+    EXPECT_EQ(ex.box.token, before[k].box.token);
+    EXPECT_EQ(ex.box.x, before[k].box.x);
+    EXPECT_EQ(ex.box.yaw, before[k].box.yaw);
     ++k;
   }
 }

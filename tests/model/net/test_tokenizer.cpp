@@ -57,6 +57,29 @@ TEST(Tokenizer, ReportsUnknownWordsByName) {
   EXPECT_FALSE(tok.tokenize("<bos> car").unknown.empty());                           // specials are not words
 }
 
+// The studio's live panel asks with coordinates copied from anywhere: they are snapped to the
+// grid, each change named, and nothing else in the question moves.
+TEST(Tokenizer, CoordinatesOffTheGridAreSnappedAndNamed) {
+  model::Tokenizer tok;
+  std::vector<std::string> changes;
+  const std::string q = tok.snap_coordinates("What object is at (-7.11, 47.78)?", &changes);
+  EXPECT_EQ(q, "What object is at (-7.00, 47.75)?");
+  ASSERT_EQ(changes.size(), 2u);
+  EXPECT_EQ(changes[0], "-7.11 -> -7.00");
+  EXPECT_EQ(changes[1], "47.78 -> 47.75");
+  EXPECT_TRUE(tok.tokenize(q).unknown.empty());
+  changes.clear();
+  EXPECT_EQ(tok.snap_coordinates("What is to the left of the car at (3.25, 60.)?", &changes),
+            "What is to the left of the car at (3.25, 54.00)?");
+  ASSERT_EQ(changes.size(), 1u);  // 3.25 is on the grid and stays as typed
+  EXPECT_EQ(changes[0], "60. -> 54.00");
+  changes.clear();
+  EXPECT_EQ(tok.snap_coordinates("Where is the closest car to the ego vehicle?", &changes),
+            "Where is the closest car to the ego vehicle?");
+  EXPECT_TRUE(changes.empty());
+  EXPECT_EQ(tok.snap_coordinates("What object is at (0.1, -0.1).", nullptr), "What object is at (0.00, 0.00).");
+}
+
 TEST(Tokenizer, AQuestionWithoutWordsIsRefused) {
   model::Tokenizer tok;
   for (const char* q : {"", "   ", "\t\n", " ? . , ( ) "})

@@ -23,12 +23,6 @@ constexpr bool kSanitized = true;
 constexpr bool kSanitized = false;
 #endif
 
-// p inside the box enlarged by 0.5 m along each horizontal axis (P+ of L_con).
-bool on_box(const model::Box& b, const model::Vec2f& p) {
-  const double dx = p[0] - b.x, dy = p[1] - b.y, c = std::cos(b.yaw), s = std::sin(b.yaw);
-  return std::fabs(dx * c + dy * s) <= b.l / 2 + 0.5 && std::fabs(-dx * s + dy * c) <= b.w / 2 + 0.5;
-}
-
 TEST(TrainHops, TinyModelLearnsToRetrieveTheReference) {
   auto set = model::testing::make_synthetic_set(/*scenes=*/40, /*train=*/40, /*seed=*/23);
   model::testing::add_reference_records(set);
@@ -71,9 +65,9 @@ TEST(TrainHops, TinyModelLearnsToRetrieveTheReference) {
       if (b.token == r->reference->annotation_token) ref = &b;
     ASSERT_NE(ref, nullptr);
     int on = 0;
-    for (const auto& p : t.proposals) on += on_box(*ref, p.p);
+    for (const auto& p : t.proposals) on += ref->contains_xy(p.p[0], p.p[1], 0.5);
     proposals_on_ref += t.proposals.empty() ? 0 : double(on) / double(t.proposals.size());
-    // The answer is SPEC-QA's: the hop's <loc> is internal.
+    // The answer is the QA rules': the hop's <loc> is internal.
     EXPECT_EQ(t.answer_text.find("<loc> <loc>"), std::string::npos) << t.qa_id << ": " << t.answer_text;
     if (t.hops.empty()) continue;
     ++with_hop;
@@ -82,7 +76,7 @@ TEST(TrainHops, TinyModelLearnsToRetrieveTheReference) {
     ASSERT_GE(h.j_star, 0);
     ASSERT_LT(size_t(h.j_star), t.proposals.size());
     EXPECT_FALSE(h.top_index.empty());
-    hop_on_ref += on_box(*ref, t.proposals[size_t(h.j_star)].p);
+    hop_on_ref += ref->contains_xy(t.proposals[size_t(h.j_star)].p[0], t.proposals[size_t(h.j_star)].p[1], 0.5);
   }
   ASSERT_GT(relational, 100);
   const double chance = proposals_on_ref / relational;

@@ -41,7 +41,7 @@ inline bool point_in_box(const model::Box& b, double x, double y, double z) {
   return std::fabs(lx) <= b.l / 2 && std::fabs(ly) <= b.w / 2 && z >= b.z - b.h / 2 && z <= b.z + b.h / 2;
 }
 
-// SPEC-QA section 5: does b's footprint intersect the axis-aligned corridor? (touching counts)
+// docs/qa_rules.md section 5: does b's footprint intersect the axis-aligned corridor? (touching counts)
 inline bool footprint_hits_rect(const model::Box& b, double xmin, double xmax, double ymin, double ymax) {
   const double c = std::cos(b.yaw), s = std::sin(b.yaw);
   double px[4], py[4];
@@ -61,7 +61,7 @@ inline bool footprint_hits_rect(const model::Box& b, double xmin, double xmax, d
   return true;
 }
 
-// SPEC-QA section 1 eligibility.
+// docs/qa_rules.md section 1 eligibility.
 inline bool eligible(const model::Box& b) {
   return b.cls != model::ObjectClass::none && b.num_lidar_pts >= 5 && std::fabs(b.x) <= 54 && std::fabs(b.y) <= 54;
 }

@@ -69,7 +69,7 @@ TEST(SimStatistics, ShareOfBoxesUnderFivePoints) {
 }
 
 TEST(SimStatistics, LaneCorridorsBlockedAndFree) {
-  // SPEC-QA section 5 corridors in the sensor frame.
+  // docs/qa_rules.md section 5 corridors in the sensor frame.
   const double corr[3][4] = {{-1.75, 1.75, 0, 20}, {-5.25, -1.75, -10, 15}, {1.75, 5.25, -10, 15}};
   const char* names[3] = {"straight", "left", "right"};
   for (int m = 0; m < 3; ++m) {
