@@ -102,8 +102,8 @@ void add_n_ref_circle(Panel& p, const model::Trace& t);
 void add_beta_tokens(Panel& p, const model::Trace& t, const ColorScale& scale, int mask_top_k, const LayerStyle& st);
 std::vector<LegendEntry> n_ref_legend(const model::Trace& t, const ColorScale& scale);
 // Where each retrieval hop of a multi-hop model landed (Trace::hops): its p^ (else the centre
-// of its j*) as a triangle in its role's colour, labelled "hop k: role", joined in hop order by
-// a dashed line that ends at the answer p^. Nothing where the trace has no hops.
+// of its j*) as a triangle in its role's colour, labelled "hop k", joined in hop order by a
+// dashed line that ends at the answer p^. Nothing where the trace has no hops.
 void add_hops(Panel& p, const model::Trace& t, const LayerStyle& st);
 // The position add_hops marks for hop k; nullopt where the hop names no valid j* and no p^.
 std::optional<Vec2> hop_position(const model::Trace& t, size_t k);

@@ -193,16 +193,15 @@ void add_hops(Panel& p, const model::Trace& t, const LayerStyle& st) {
     const auto at = hop_position(t, k);
     if (!at) continue;
     path.pts.push_back(*at);
-    const std::string& role = t.hops[k].role;
-    std::string label = "hop " + std::to_string(k + 1) + (role.empty() ? "" : ": " + role);
-    p.markers.push_back(make_marker(*at, MarkerShape::triangle_up, std::max(11.0f, 15.0f * st.k), with_alpha(role_color(role), 230),
-                                    {0, 0, 0, 255}, 1.5f, label));
+    // The role is the colour (that of the role's box); the label stays short beside the box's.
+    p.markers.push_back(make_marker(*at, MarkerShape::triangle_up, std::max(11.0f, 15.0f * st.k),
+                                    with_alpha(role_color(t.hops[k].role), 230), {0, 0, 0, 255}, 1.5f,
+                                    "hop " + std::to_string(k + 1)));
   }
   if (t.pred_xy && !path.pts.empty()) path.pts.push_back(*t.pred_xy);
   if (path.pts.size() >= 2) p.polylines.push_back(path);
   if (st.legend)
-    p.legend.push_back({"retrieval hop k (role colour), in hop order to p^", {0, 0, 0, 255}, LegendSwatch::marker,
-                        MarkerShape::triangle_up});
+    p.legend.push_back({"hop k: retrieved (role colour)", {0, 0, 0, 255}, LegendSwatch::marker, MarkerShape::triangle_up});
 }
 
 }  // namespace viz

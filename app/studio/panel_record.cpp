@@ -2,7 +2,9 @@
 // failure analysis (which stage of PRL went wrong), beside the triage table.
 #include <imgui.h>
 
+#include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "app/studio/annotation_bridge.h"
 #include "app/studio/panels.h"
@@ -67,6 +69,28 @@ void draw_record_summary(AppState& s, bool with_trace) {
     ImGui::TextWrapped("argmax-alpha proposal j=%d: %s", model::argmax_alpha(*t),
                        z.argmax_on_object ? "on an annotated object" : "on no annotated object");
   }
+  // Where each hop of a multi-hop model landed, against the object the question names for it.
+  for (size_t k = 0; k < t->hops.size(); ++k) {
+    const model::TraceHop& h = t->hops[k];
+    const auto at = viz::hop_position(*t, k);
+    const std::optional<model::QaObject>* named =
+        h.role == "reference" ? &r->reference : h.role == "intermediate" ? &r->intermediate : nullptr;
+    std::string line = "hop " + std::to_string(k + 1) + (h.role.empty() ? "" : " (" + h.role + ")") + ": j* = " +
+                       std::to_string(h.j_star);
+    char buf[96];
+    if (at) {
+      std::snprintf(buf, sizeof buf, ", at (%.2f, %.2f)", (*at)[0], (*at)[1]);
+      line += buf;
+    }
+    if (at && named && *named) {
+      std::snprintf(buf, sizeof buf, ", %.2f m from the %s", std::hypot((*at)[0] - (**named).xy[0], (*at)[1] - (**named).xy[1]),
+                    h.role.c_str());
+      line += buf;
+    }
+    ImGui::TextWrapped("%s", line.c_str());
+    s.ui_map.note_last_item("record_hop" + std::to_string(k + 1), line);
+  }
+  if (t->offset) ImGui::Text("learned offset (%.2f, %.2f) m, included in p^", (*t->offset)[0], (*t->offset)[1]);
   ImGui::Text("time: encoder %.1f, LM %.1f, PRL %.1f ms", t->encoder_ms, t->lm_ms, t->prl_ms);
   for (const auto& row : s.triage.rows()) {
     if (row.record != s.selected) continue;

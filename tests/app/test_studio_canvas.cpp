@@ -106,6 +106,36 @@ TEST(BevPanel, EachLayerAddsItsGlyphs) {
   EXPECT_NE(bev_panel_key(in, all), bev_panel_key(in, ai));
 }
 
+// The hops toggle (no number key) reaches the canvas: a hop marker on the proposal the hop
+// retrieved when on, none when off, and the panel is rebuilt (its key changes).
+TEST(BevPanel, HopsToggleDrawsWhereEachHopLanded) {
+  const model::Scene sc = scene_with_boxes();
+  const model::QaRecord r = record();
+  model::Trace t = trace();
+  model::TraceHop h;
+  h.role = "reference";
+  h.j_star = 0;
+  t.hops = {h};
+  BevInputs in;
+  in.scene = &sc;
+  in.record = &r;
+  in.trace = &t;
+  auto hop_markers = [](const viz::Panel& p) {
+    int n = 0;
+    for (const auto& m : p.markers) n += m.shape == viz::MarkerShape::triangle_up && m.label == "hop 1";
+    return n;
+  };
+  Layers on;
+  const viz::Panel p = build_bev_panel(in, on);
+  EXPECT_EQ(hop_markers(p), 1);
+  Layers off;
+  off.hops = false;
+  EXPECT_EQ(hop_markers(build_bev_panel(in, off)), 0);
+  EXPECT_NE(bev_panel_key(in, on), bev_panel_key(in, off));
+  for (const auto& m : p.markers)
+    if (m.label == "hop 1") EXPECT_EQ(m.xy, t.proposals[0].p);
+}
+
 TEST(BevPanel, RoleBoxesFallBackToTheBoxAtTheObjectsCentre) {
   // KITTI ids and hand-built records carry no annotation token: the box at the centre is used.
   const model::Scene sc = scene_with_boxes();

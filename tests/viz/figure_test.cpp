@@ -132,20 +132,20 @@ TEST(Builders, HopsAreMarkedInRoleColoursAndJoinedToTheAnswer) {
   viz::FigureOptions opt;
   viz::Vec2 at{};
   const viz::Panel qa = viz::build_qa_figure(fx.scene, &fx.qa, &t, opt).panels.at(0);
-  EXPECT_EQ(count(qa, "hop 1: reference", &at), 1);
+  EXPECT_EQ(count(qa, "hop 1", &at), 1);
   EXPECT_EQ(at, t.proposals[1].p);
-  EXPECT_EQ(count(qa, "hop 2: target", &at), 1);
+  EXPECT_EQ(count(qa, "hop 2", &at), 1);
   EXPECT_EQ(at, *target.p_hat);
   EXPECT_TRUE(joined(qa));
   viz::BevCanvasOptions co;
   const viz::Panel canvas = viz::build_bev_canvas({&fx.scene, &fx.qa, &t}, co);
-  EXPECT_EQ(count(canvas, "hop 1: reference", nullptr), 1);
+  EXPECT_EQ(count(canvas, "hop 1", nullptr), 1);
   EXPECT_TRUE(joined(canvas));
   for (const auto& m : canvas.markers)
-    if (m.label == "hop 1: reference") EXPECT_EQ(m.fill.b, viz::role_color("reference").b);
+    if (m.label == "hop 1") EXPECT_EQ(m.fill.b, viz::role_color("reference").b);
   opt.layers.hops = false;
-  EXPECT_EQ(count(viz::build_qa_figure(fx.scene, &fx.qa, &t, opt).panels.at(0), "hop 1: reference", nullptr), 0);
-  EXPECT_EQ(count(viz::build_qa_figure(fx.scene, &fx.qa, &fx.trace, viz::FigureOptions{}).panels.at(0), "hop 1: reference", nullptr), 0);
+  EXPECT_EQ(count(viz::build_qa_figure(fx.scene, &fx.qa, &t, opt).panels.at(0), "hop 1", nullptr), 0);
+  EXPECT_EQ(count(viz::build_qa_figure(fx.scene, &fx.qa, &fx.trace, viz::FigureOptions{}).panels.at(0), "hop 1", nullptr), 0);
 }
 
 TEST(Builders, ScoresTopKMasksTheRest) {
