@@ -18,7 +18,7 @@ const char* kTaskItems[] = {"any task", "localization", "object_identification",
                             "maneuver"};
 const char* kRelationItems[] = {"any relation", "front", "back", "left", "right"};
 const char* kCorrectItems[] = {"correct or not", "correct", "incorrect"};
-const char* kLabelItems[] = {"any label", "unreviewed", "verified", "wrong", "ambiguous"};
+const char* kLabelItems[] = {"any label", "unreviewed", "verified", "wrong", "ambiguous", "corrected"};
 
 bool class_getter(void*, int idx, const char** out) {
   static_assert(model::kNumClasses == 8, "class list");

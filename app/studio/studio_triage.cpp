@@ -21,7 +21,10 @@ void refresh_triage(AppState& s) {
     if (rec.target)
       if (const model::Scene* kf = find_keyframe(s.data, rec.sample_token))
         box = model::find_box(*kf, rec.target->annotation_token);
-    const model::LabelStatus label = s.labels ? s.labels->status(static_cast<int>(i)) : model::LabelStatus::unreviewed;
+    // The status the record would be exported with: an edited record reads "corrected".
+    const model::LabelStatus label =
+        s.labels ? model::exported_status(s.labels->status(static_cast<int>(i)), s.labels->edited(static_cast<int>(i)))
+                 : model::LabelStatus::unreviewed;
     const std::string note = s.labels ? s.labels->note(static_cast<int>(i)) : std::string();
     for (int side = 0; side < kNumSides; ++side) {
       const Side& sd = s.sides[side];

@@ -241,9 +241,12 @@ void AnnotationStore::export_qa(const std::string& out_path, const ExportOptions
   if (same_file(out_path, journal_.path()))
     throw std::invalid_argument(out_path + ": export would overwrite the annotation journal");
   std::string content;
-  for (const RecordState& s : states_) {
+  for (size_t i = 0; i < states_.size(); ++i) {
+    const RecordState& s = states_[i];
     if (!options.include_wrong && s.label.status == model::LabelStatus::wrong) continue;
-    content += model::to_json_line(with_label_fields(s.record, s.label));
+    RecordLabel label = s.label;
+    label.status = model::exported_status(s.label.status, corrected(i));
+    content += model::to_json_line(with_label_fields(s.record, label, corrected(i) ? &source_[i].record : nullptr));
     content += '\n';
   }
   write_file_durably(out_path, content);

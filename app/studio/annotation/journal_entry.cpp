@@ -50,7 +50,7 @@ RecordState state_from_json(const ordered& j, const std::string& field, const st
   }
   std::string status = need_string(j, "label_status", where);
   auto st = model::label_status_from_name(status);
-  if (!st) bad(where, field + ".label_status", "unreviewed, verified, wrong or ambiguous (got '" + status + "')");
+  if (!st) bad(where, field + ".label_status", "unreviewed, verified, wrong, ambiguous or corrected (got '" + status + "')");
   s.label.status = *st;
   s.label.note = need_string(j, "label_note", where);
   return s;
@@ -141,7 +141,7 @@ RecordLabel take_label_fields(model::QaRecord& record, const std::string& where)
   if (auto it = extra.find("label_status"); it != extra.end()) {
     auto st = it->is_string() ? model::label_status_from_name(it->get<std::string>()) : std::nullopt;
     if (!st)
-      throw std::runtime_error(where + " (id " + record.id + "): field 'label_status': expected unreviewed, verified, wrong or ambiguous");
+      throw std::runtime_error(where + " (id " + record.id + "): field 'label_status': expected unreviewed, verified, wrong, ambiguous or corrected");
     label.status = *st;
     extra.erase(it);
   }
@@ -154,11 +154,22 @@ RecordLabel take_label_fields(model::QaRecord& record, const std::string& where)
   return label;
 }
 
-model::QaRecord with_label_fields(const model::QaRecord& record, const RecordLabel& label) {
+model::QaRecord with_label_fields(const model::QaRecord& record, const RecordLabel& label,
+                                  const model::QaRecord* original) {
   model::QaRecord out = record;
   ordered extra = record.extra_json.empty() ? ordered::object() : ordered::parse(record.extra_json);
   extra["label_status"] = model::label_status_name(label.status);
   extra["label_note"] = label.note;
+  if (original) {
+    model::QaRecord before = *original, after = record;
+    before.extra_json.clear();
+    after.extra_json.clear();
+    const ordered a = ordered::parse(model::to_json_line(before)), b = ordered::parse(model::to_json_line(after));
+    ordered changed = ordered::object();
+    for (auto it = a.begin(); it != a.end(); ++it)
+      if (!b.contains(it.key()) || b.at(it.key()) != it.value()) changed[it.key()] = it.value();
+    if (!changed.empty()) extra["label_original"] = changed;
+  }
   out.extra_json = extra.dump();
   return out;
 }

@@ -41,6 +41,9 @@ JournalEntry entry_from_payload(const std::string& payload, const std::string& w
 // "label_note", as an exported file carries them. Throws std::runtime_error naming `where`.
 RecordLabel take_label_fields(model::QaRecord& record, const std::string& where);
 // record with "label_status" / "label_note" set in its extra fields (the export form).
-model::QaRecord with_label_fields(const model::QaRecord& record, const RecordLabel& label);
+// `original` (may be null): the record as the source file had it; the values of the fields
+// that differ from it are kept in "label_original".
+model::QaRecord with_label_fields(const model::QaRecord& record, const RecordLabel& label,
+                                  const model::QaRecord* original = nullptr);
 
 }  // namespace app

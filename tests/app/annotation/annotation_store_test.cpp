@@ -272,8 +272,18 @@ TEST_F(StoreTest, ExportCarriesLabelsAndCorrections) {
   auto records = model::read_qa_jsonl(out);
   ASSERT_EQ(records.size(), 5u);
   EXPECT_EQ(records[oid].answer, "bus");
-  EXPECT_NE(records[oid].extra_json.find(R"("label_status":"verified")"), std::string::npos);
+  // An edited record is exported as corrected, verified or not, with its original values.
+  const std::string original_answer = s.original(oid).answer;
+  ASSERT_NE(original_answer, "bus");
+  EXPECT_NE(records[oid].extra_json.find(R"("label_status":"corrected")"), std::string::npos) << records[oid].extra_json;
   EXPECT_NE(records[oid].extra_json.find(R"("label_note":"fixed")"), std::string::npos);
+  EXPECT_NE(records[oid].extra_json.find(R"("label_original":{)"), std::string::npos) << records[oid].extra_json;
+  EXPECT_NE(records[oid].extra_json.find(R"("answer":")" + original_answer + "\""), std::string::npos)
+      << records[oid].extra_json;
+  EXPECT_EQ(records[oid].extra_json.find(R"("id":)"), std::string::npos) << "only the changed fields";
+  // ... while a record marked wrong or ambiguous keeps that status, edited or not.
+  EXPECT_NE(records[single].extra_json.find(R"("label_status":"wrong")"), std::string::npos);
+  EXPECT_EQ(records[single].extra_json.find("label_original"), std::string::npos);
   EXPECT_NE(records[loc].extra_json.find(R"("label_status":"unreviewed")"), std::string::npos);
   EXPECT_NE(records[multi].extra_json.find(R"("source_run":"test")"), std::string::npos);  // other extras kept
   EXPECT_NE(records[multi].extra_json.find(R"("label_status":"ambiguous")"), std::string::npos);
@@ -286,11 +296,13 @@ TEST_F(StoreTest, ExportCarriesLabelsAndCorrections) {
   ASSERT_EQ(records.size(), 4u);
   for (const auto& r : records) EXPECT_NE(r.id, s.record(single).id);
 
-  // The exported file opens as a source with its labels.
+  // The exported file opens as a source with its labels; the original values stay with the
+  // record.
   AnnotationStore again(out);
-  EXPECT_EQ(again.label(oid).status, LabelStatus::verified);
+  EXPECT_EQ(again.label(oid).status, LabelStatus::corrected);
   EXPECT_EQ(again.label(oid).note, "fixed");
-  EXPECT_EQ(again.record(oid).extra_json, "");
+  EXPECT_NE(again.record(oid).extra_json.find("label_original"), std::string::npos);
+  EXPECT_EQ(again.record(loc).extra_json, "");
 }
 
 TEST_F(StoreTest, ExportRefusesTheSourceAndTheJournal) {
