@@ -246,8 +246,8 @@ void draw_histogram(AppState& s, float height) {
     char buf[32];
     std::snprintf(buf, sizeof buf, "%d", h.counts[b]);
     dl->AddText({x0 + 2, y0 - 14}, IM_COL32(40, 40, 40, 255), buf);
-    if (b % 2 == 0 || nb <= 6) {
-      std::snprintf(buf, sizeof buf, b == nb - 1 ? "%.1f+" : "%.1f", h.lo(b));
+    if (b % 2 == 0 || nb <= 6 || b == nb - 1) {  // the open last bar always says where it starts
+      std::snprintf(buf, sizeof buf, b == nb - 1 ? "> %g m" : "%g", h.lo(b));
       dl->AddText({x0, y1 + 1}, IM_COL32(40, 40, 40, 255), buf);
     }
     if (clicked && over) {

@@ -46,7 +46,9 @@ void apply_triage_filter(AppState& s) {
   model::TriageFilter no_bar = t.filter;
   no_bar.error_range.reset();
   const std::vector<int> hist_rows = t.error_range_active() ? model::triage_view(t.rows(), no_bar, t.sort) : t.view;
-  t.histogram = model::build_error_histogram(t.errors[0], hist_rows, 0.5, 10);
+  constexpr int kBars = 10;
+  t.histogram =
+      model::build_error_histogram(t.errors[0], hist_rows, model::adaptive_bin_width(t.errors[0], hist_rows, kBars), kBars);
   t.view_dirty = false;
 }
 

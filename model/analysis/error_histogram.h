@@ -21,6 +21,11 @@ struct ErrorHistogram {
   int bin_of(double error_m) const;
 };
 
+// A bin width from {0.25, 0.5, 1, 2, 5, 10, 20, 50} m: the smallest for which the first
+// num_bins - 1 bins hold 90 % of the selected rows' errors, so that the open last bar holds
+// at most a tenth of them; 0.5 where no row has an error.
+double adaptive_bin_width(const std::vector<std::optional<double>>& errors, const std::vector<int>& rows, int num_bins);
+
 // `errors` is indexed by row; `rows` selects which rows to count (the filtered set).
 // Throws std::invalid_argument for bin_width <= 0 or num_bins < 1.
 ErrorHistogram build_error_histogram(const std::vector<std::optional<double>>& errors, const std::vector<int>& rows,

@@ -30,6 +30,26 @@ TEST(ErrorHistogram, CountsOnlySelectedRows) {
   EXPECT_EQ(h.rows[3], (std::vector<int>{2}));
 }
 
+// 65 records of which 22 miss by 5-30 m (the case a user met with fixed 0.5 m bins: a third
+// of the records in the last bar): the width grows until the open last bar holds at most 10 %.
+TEST(ErrorHistogram, AdaptiveWidthLeavesAtMostATenthInTheLastBar) {
+  std::vector<std::optional<double>> e;
+  for (int i = 0; i < 43; ++i) e.push_back(0.05 * i);          // 0 .. 2.1 m
+  for (int i = 0; i < 22; ++i) e.push_back(5.0 + 25.0 * i / 21);  // 5 .. 30 m
+  e.push_back(std::nullopt);
+  std::vector<int> rows(e.size());
+  for (size_t i = 0; i < rows.size(); ++i) rows[i] = static_cast<int>(i);
+  const double w = adaptive_bin_width(e, rows, 10);
+  EXPECT_DOUBLE_EQ(w, 5.0);  // 9 bins of 2 m stop at 18 m, below the 90th percentile (22.9 m)
+  const ErrorHistogram h = build_error_histogram(e, rows, w, 10);
+  EXPECT_LE(h.counts.back(), 65 / 10);
+  EXPECT_EQ(h.missing, 1);
+  // Small errors keep fine bins; no errors keep the default.
+  EXPECT_DOUBLE_EQ(adaptive_bin_width(e, {0, 1, 2, 3, 4, 5, 6, 7, 8, 9}, 10), 0.25);
+  EXPECT_DOUBLE_EQ(adaptive_bin_width(e, {65}, 10), 0.5);
+  EXPECT_DOUBLE_EQ(adaptive_bin_width(e, {}, 10), 0.5);
+}
+
 TEST(ErrorHistogram, RejectsBadBins) {
   EXPECT_THROW(build_error_histogram({}, {}, 0.0, 4), std::invalid_argument);
   EXPECT_THROW(build_error_histogram({}, {}, 0.5, 0), std::invalid_argument);
