@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <stdexcept>
 
 #include "viz/bev_layers.h"
@@ -54,6 +55,32 @@ TraceSet traces_from(std::vector<model::Trace> traces, const std::string& label)
 }
 
 void open_traces(TraceSet& set, const std::string& path) { set = traces_from(model::read_traces_jsonl(path), path); }
+
+std::string dataroot_mismatch(const StudioData& d) {
+  if (!d.dataset || d.records.empty()) return "";
+  size_t matched = 0;
+  std::map<std::string, int> splits, datasets;  // of the records without a keyframe here
+  for (const auto& r : d.records) {
+    if (d.keyframe_by_token.count(r.sample_token)) {
+      ++matched;
+    } else {
+      ++splits[r.split.empty() ? "(none)" : r.split];
+      ++datasets[r.dataset.empty() ? "(none)" : r.dataset];
+    }
+  }
+  if (matched == d.records.size()) return "";
+  auto most = [](const std::map<std::string, int>& m) {
+    std::string best;
+    int n = -1;
+    for (const auto& [k, c] : m)
+      if (c > n) best = k, n = c;
+    return best + (m.size() > 1 ? " and " + std::to_string(m.size() - 1) + " more" : "");
+  };
+  return std::to_string(matched) + " of " + std::to_string(d.records.size()) + " records match this dataroot (" +
+         d.dataroot + ", " + std::to_string(d.dataset->keyframes.size()) + " keyframes); " +
+         (matched ? "the others are" : "they are") + " from split " +
+         most(splits) + " (dataset " + most(datasets) + ")";
+}
 
 const model::Scene* find_keyframe(const StudioData& d, const std::string& sample_token) {
   if (!d.dataset) return nullptr;

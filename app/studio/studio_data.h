@@ -50,6 +50,11 @@ void open_qa(StudioData& d, const std::string& path);
 void open_traces(TraceSet& set, const std::string& path);
 TraceSet traces_from(std::vector<model::Trace> traces, const std::string& label);
 
+// "" when a dataroot and a QA file are open and every record's keyframe is in the dataroot;
+// else one line for a banner: "0 of 65 records match this dataroot (/d, 8000 keyframes); the
+// QA is from split mini_train (dataset nuscenes)". Empty too while either is missing.
+std::string dataroot_mismatch(const StudioData& d);
+
 // Keyframe of `sample_token`, or null when no dataroot holds it.
 const model::Scene* find_keyframe(const StudioData& d, const std::string& sample_token);
 // Makes d.scene the keyframe of `sample_token` with its points (no-op when already loaded).

@@ -207,3 +207,31 @@ TEST(StudioData, AggregatedSweepsMultiplyThePoints) {
   EXPECT_FLOAT_EQ(s.points[0].x, 0.f);
   EXPECT_NE(s.points[150].x, s.points[50].x);  // rotated copies, not duplicates
 }
+
+// A QA file from another dataroot is named in words: how many records match, and where the
+// others come from.
+TEST(StudioData, DatarootMismatchSaysHowManyMatchAndWhereTheOthersAreFrom) {
+  StudioData d;
+  EXPECT_EQ(dataroot_mismatch(d), "");  // nothing open
+  d.dataset = model::Dataset{};
+  d.dataroot = "/data/sim";
+  model::Scene k;
+  k.sample_token = "tok0";
+  d.dataset->keyframes.push_back(k);
+  d.keyframe_by_token["tok0"] = 0;
+  model::QaRecord a;
+  a.sample_token = "tok0";
+  a.split = "train";
+  a.dataset = "sim";
+  d.records = {a};
+  EXPECT_EQ(dataroot_mismatch(d), "");  // every record matches
+  model::QaRecord b = a;
+  b.sample_token = "real0";
+  b.split = "mini_train";
+  b.dataset = "nuscenes";
+  d.records.push_back(b);
+  d.records.push_back(b);
+  EXPECT_EQ(dataroot_mismatch(d),
+            "1 of 3 records match this dataroot (/data/sim, 1 keyframes); the others are from split mini_train "
+            "(dataset nuscenes)");
+}
