@@ -201,7 +201,7 @@ void add_hops(Panel& p, const model::Trace& t, const LayerStyle& st) {
   if (t.pred_xy && !path.pts.empty()) path.pts.push_back(*t.pred_xy);
   if (path.pts.size() >= 2) p.polylines.push_back(path);
   if (st.legend)
-    p.legend.push_back({"hop k: retrieved (role colour)", {0, 0, 0, 255}, LegendSwatch::marker, MarkerShape::triangle_up});
+    p.legend.push_back({"hop k (role colour)", {0, 0, 0, 255}, LegendSwatch::marker, MarkerShape::triangle_up});
 }
 
 }  // namespace viz

@@ -24,7 +24,7 @@ constexpr const char* kUsage =
     "  --bench-sweeps  aggregate K copies of the scan for the benchmark (default 1)\n"
     "  --frames        quit after N frames (scripted runs)\n"
     "  --layers        canvas layers shown at start: points, boxes, proposals, n_ref, arrows,\n"
-    "                  pred_truth, rings, or none (default: all)\n"
+    "                  pred_truth, rings, hops, or none (default: all)\n"
     "  --live          run the checkpoint(s) on the selected record at start-up (as the Live\n"
     "                  panel's button does) and print the answer\n"
     "  --ask Q         ask the checkpoint(s) the question Q about the shown scan at start-up\n"

@@ -110,7 +110,7 @@ TEST(StudioArgs, ParsesEveryFlag) {
                               "--checkpoint-b", "b.ckpt", "--screenshot", "o.png",
                               "--select", "tok/localization/0", "--layout", "annotate", "--size", "1024x640",
                               "--bench-frames", "50", "--bench-sweeps", "10", "--live", "--ask", "Where is the car?",
-                              "--redraw", "full", "--layers", "points,n_ref"});
+                              "--redraw", "full", "--layers", "points,n_ref,hops"});
   EXPECT_EQ(a.dataroot, "/d");
   EXPECT_EQ(a.qa, "q.jsonl");
   EXPECT_EQ(a.traces[0], "t.jsonl");
@@ -127,7 +127,7 @@ TEST(StudioArgs, ParsesEveryFlag) {
   EXPECT_TRUE(a.live);
   EXPECT_EQ(a.ask, "Where is the car?");
   EXPECT_EQ(a.redraw, "full");
-  EXPECT_EQ(a.layers, "points,n_ref");
+  EXPECT_EQ(a.layers, "points,n_ref,hops");
   EXPECT_FALSE(parse({}).live);
   EXPECT_EQ(parse({}).redraw, "auto");
   EXPECT_TRUE(parse({"--help"}).help);
