@@ -5,7 +5,7 @@
 // textures), only the canvas region (the union of the canvas list's scissor boxes) is
 // cleared and redrawn: the canvas list and whatever other list reaches into that region,
 // every command scissored to it. Otherwise the whole frame is drawn. The picture is the one
-// a full redraw gives, pixel for pixel (tests/app/screenshot_test.py compares the two).
+// a full redraw gives, pixel for pixel (tests/app/test_screenshot.py compares the two).
 //
 // Where the previous frame's pixels live:
 //   preserved  the target keeps them (OSMesa's single buffer; a GLX window whose swap copies

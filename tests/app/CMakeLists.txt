@@ -30,12 +30,12 @@ add_dependencies(test_backend_client spatiallidar studio_fixture)
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME studio_headless_screenshot
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/screenshot_test.py
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_screenshot.py
                    --studio $<TARGET_FILE:spatiallidar-studio> --fixture $<TARGET_FILE:studio_fixture>
                    --golden ${CMAKE_CURRENT_SOURCE_DIR}/data/golden_triage.png --out ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(studio_headless_screenshot PROPERTIES LABELS "gui" TIMEOUT 300)
   add_test(NAME studio_gui_xdotool
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/gui_test.py
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_gui.py
                    --studio $<TARGET_FILE:spatiallidar-studio> --fixture $<TARGET_FILE:studio_fixture>
                    --keep ${CMAKE_CURRENT_BINARY_DIR}/gui_test)
   # Each Xvfb test picks the first free display number: two started at once would pick the same
@@ -43,13 +43,13 @@ if(Python3_FOUND)
   set_tests_properties(studio_gui_xdotool PROPERTIES LABELS "gui" TIMEOUT 600 RESOURCE_LOCK xvfb_display)
   # The real checkpoint run live in the studio; skipped (exit 77) in a build without libtorch.
   add_test(NAME studio_live_checkpoint
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/live_test.py
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_live.py
                    --studio $<TARGET_FILE:spatiallidar-studio> --fixture $<TARGET_FILE:studio_fixture>
                    --checkpoint ${PROJECT_SOURCE_DIR}/assets/model/spatiallidar_lm.ckpt --out ${CMAKE_CURRENT_BINARY_DIR})
   set_tests_properties(studio_live_checkpoint PROPERTIES LABELS "gui" SKIP_RETURN_CODE 77 TIMEOUT 300)
   # --backend "spatiallidar serve ..." draws what --checkpoint draws; skipped (77) without libtorch.
   add_test(NAME studio_backend_screenshot
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/backend_screenshot_test.py
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_backend_screenshot.py
                    --studio $<TARGET_FILE:spatiallidar-studio> --cli $<TARGET_FILE:spatiallidar>
                    --fixture $<TARGET_FILE:studio_fixture>
                    --checkpoint ${PROJECT_SOURCE_DIR}/assets/model/spatiallidar_lm.ckpt --out ${CMAKE_CURRENT_BINARY_DIR})
@@ -57,7 +57,7 @@ if(Python3_FOUND)
   # The window with a crashing, a hanging and a garbage-writing backend (skipped, 77, without
   # Xvfb or xdotool): it stays responsive, names the failure, restarts the backend, quits.
   add_test(NAME studio_gui_backend_hostile
-           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/backend_gui_test.py
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_backend_gui.py
                    --studio $<TARGET_FILE:spatiallidar-studio> --fixture $<TARGET_FILE:studio_fixture>
                    --keep ${CMAKE_CURRENT_BINARY_DIR}/backend_gui_test)
   set_tests_properties(studio_gui_backend_hostile PROPERTIES LABELS "gui" SKIP_RETURN_CODE 77 TIMEOUT 600

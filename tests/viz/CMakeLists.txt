@@ -7,16 +7,16 @@ add_library(sl_viz_test_fixture STATIC synthetic.cpp)
 target_link_libraries(sl_viz_test_fixture PUBLIC sl_model)
 sl_warnings(sl_viz_test_fixture)
 
-sl_add_test(NAME viz_figure_test SOURCES figure_test.cpp
+sl_add_test(NAME viz_figure_test SOURCES test_figure.cpp
             LIBS sl_viz sl_viz_headless sl_viz_test_fixture LABELS viz)
-sl_add_test(NAME viz_golden_test SOURCES golden_test.cpp
+sl_add_test(NAME viz_golden_test SOURCES test_golden.cpp
             LIBS sl_viz_headless sl_viz_test_fixture LABELS viz)
-sl_add_test(NAME viz_vector_test SOURCES vector_test.cpp
+sl_add_test(NAME viz_vector_test SOURCES test_vector.cpp
             LIBS sl_viz_headless sl_viz_test_fixture LABELS viz)
 
 if(TARGET sl_viz_vtp)
   find_package(VTK COMPONENTS IOXML CommonCore CommonDataModel QUIET)
-  sl_add_test(NAME viz_vtp_test SOURCES vtp_test.cpp
+  sl_add_test(NAME viz_vtp_test SOURCES test_vtp.cpp
               LIBS sl_viz sl_viz_vtp sl_viz_test_fixture ${VTK_LIBRARIES} LABELS viz)
 endif()
 

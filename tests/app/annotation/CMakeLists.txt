@@ -10,8 +10,8 @@ target_link_libraries(journal_writer PRIVATE sl_annotation)
 sl_warnings(journal_writer)
 
 sl_add_test(NAME annotation_tests
-  SOURCES checksums_test.cpp journal_file_test.cpp annotation_edit_test.cpp annotation_store_test.cpp
-          journal_crash_test.cpp qa_recheck_test.cpp
+  SOURCES test_checksums.cpp test_journal_file.cpp test_annotation_edit.cpp test_annotation_store.cpp
+          test_journal_crash.cpp test_qa_recheck.cpp
   LIBS sl_annotation
   LABELS annotation)
 add_dependencies(annotation_tests journal_writer)

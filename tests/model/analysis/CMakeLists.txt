@@ -1,5 +1,5 @@
 sl_add_test(NAME analysis_tests
-  SOURCES query_metrics_test.cpp failure_taxonomy_test.cpp prl_ceiling_test.cpp error_histogram_test.cpp triage_table_test.cpp
-          eval_report_test.cpp realism_test.cpp object_shares_test.cpp
+  SOURCES test_query_metrics.cpp test_failure_taxonomy.cpp test_prl_ceiling.cpp test_error_histogram.cpp test_triage_table.cpp
+          test_eval_report.cpp test_realism.cpp test_object_shares.cpp
   LIBS sl_model
   LABELS analysis)

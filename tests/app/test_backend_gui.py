@@ -16,7 +16,7 @@ so a slow frame rate under Xvfb still leaves time to see a key taken while it is
 
 Exits 77 (CTest: skipped) without Xvfb, xdotool or ImageMagick.
 
-usage: backend_gui_test.py --studio BIN --fixture BIN [--keep DIR]"""
+usage: test_backend_gui.py --studio BIN --fixture BIN [--keep DIR]"""
 import argparse
 import os
 import shutil

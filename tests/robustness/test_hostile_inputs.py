@@ -7,7 +7,7 @@ self-destructive arguments, one class of attack at a time, and checks that every
   * says what it expects on stderr (file, line, field), and
   * changes no input file: every file it may read is checksummed before and after.
 
-usage: hostile_inputs.py --cli build/app/cli/spatiallidar [--keep]
+usage: test_hostile_inputs.py --cli build/app/cli/spatiallidar [--keep]
 SL_ROBUSTNESS_NO_MEMORY_LIMIT=1 drops the address-space limit (ASan reserves terabytes).
 """
 import argparse

@@ -12,7 +12,7 @@ redrawn only the canvas in at least one of its frames, and give exactly the pixe
 view pans (the benchmark's motion, `--bench-frames`), most of them canvas-only. The offscreen-copy
 variant may differ by rounding (at most 2 levels in a channel).
 
-usage: screenshot_test.py --studio BIN --fixture BIN --golden PNG [--update] [--out DIR]"""
+usage: test_screenshot.py --studio BIN --fixture BIN --golden PNG [--update] [--out DIR]"""
 import argparse
 import json
 import os

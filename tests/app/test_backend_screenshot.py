@@ -13,7 +13,7 @@ headless `--screenshot` runs of the Live layout on the simulated fixture, one wi
 
 Exits 77 (CTest: skipped) when the studio was built without the network (no libtorch).
 
-usage: backend_screenshot_test.py --studio BIN --cli BIN --fixture BIN --checkpoint CKPT [--out DIR]"""
+usage: test_backend_screenshot.py --studio BIN --cli BIN --fixture BIN --checkpoint CKPT [--out DIR]"""
 import argparse
 import os
 import re

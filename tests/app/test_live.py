@@ -15,7 +15,7 @@
 
 Exits 77 (CTest: skipped) when the studio was built without the network (no libtorch).
 
-usage: live_test.py --studio BIN --fixture BIN --checkpoint CKPT [--out DIR]"""
+usage: test_live.py --studio BIN --fixture BIN --checkpoint CKPT [--out DIR]"""
 import argparse
 import os
 import re

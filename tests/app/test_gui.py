@@ -4,7 +4,7 @@ select a record, toggle a layer, mark it verified, undo, redo with xdotool; take
 `import -window root` and check the pictures (pixels of the canvas and the table) and the journal.
 Then SIGKILL it in the middle of annotating and show that reopening restores every journaled change.
 
-usage: gui_test.py --studio BIN --fixture BIN [--keep DIR]"""
+usage: test_gui.py --studio BIN --fixture BIN [--keep DIR]"""
 import argparse
 import json
 import os
