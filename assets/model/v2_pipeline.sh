@@ -8,7 +8,7 @@
 #   STEPS      optimiser steps of each run (the total, also when resuming)
 #   KEYFRAMES  train keyframes whose questions are used (every k-th of the 7600)
 #   TIME_BUDGET  safety stop per run, seconds
-#   INIT       the model every run starts from
+#   INIT       the model every run starts from (default: the base model, from git)
 # Stages as in train_pipeline.sh: a finished one leaves WORK/stages/<name>.done (its command
 # and the sha256 of its outputs) and is skipped; an interrupted training stage resumes exactly
 # from its own checkpoint when the script runs again.
@@ -19,32 +19,20 @@ VARIANTS=${VARIANTS:-prl_keype prl_keype_offset prl_keype_hops prl_keype_hops_of
 STEPS=${STEPS:-5400}
 KEYFRAMES=${KEYFRAMES:-5000}
 TIME_BUDGET=${TIME_BUDGET:-5400}
-INIT=${INIT:-assets/model/spatiallidar_lm.ckpt}
+# The base prl_keype model (2026-12-16) that every run continues; it was the shipped checkpoint
+# until this run replaced it, so it is taken from that commit unless INIT names a file.
+INIT=${INIT:-$WORK/base_prl_keype.ckpt}
 CFG=assets/model/finetune_config.json
 export OMP_WAIT_POLICY=PASSIVE
 mkdir -p "$WORK/stages"
+[ -f "$INIT" ] || git show c786309:assets/model/spatiallidar_lm.ckpt > "$INIT"
 
-stage() {
-  name=$1; outputs=$2; shift 2
-  if [ -f "$WORK/stages/$name.done" ]; then echo "== $name: done before, skipped"; return 0; fi
-  echo "== $name: $*"
-  "$@"
-  { echo "$*"; (cd "$WORK" && sha256sum $outputs); } > "$WORK/stages/$name.tmp"
-  mv "$WORK/stages/$name.tmp" "$WORK/stages/$name.done"
-}
+. "$(dirname "$0")/pipeline_lib.sh"
 # A training run starts from INIT, or resumes from its own checkpoint when one is there.
 start_flag() { [ -f "$1" ] && echo "--resume $1" || echo "--init $INIT"; }
 
-# The data of the shipped checkpoint, regenerated bit for bit (the hashes equal those in
-# assets/model/stages/).
-stage sim "sim/v1.0-sim/sample.json" \
-  "$BIN" sim --out "$WORK/sim" --scenes 1000 --frames 8 --seed 11 --val-fraction 0.05 --quiet --force
-stage qa "qa.jsonl" \
-  "$BIN" qa --dataroot "$WORK/sim" --out "$WORK/qa.jsonl" --seed 11 --jobs 2 --stats "$WORK/qa_stats.md"
-stage qa_dense "qa_dense.jsonl" \
-  "$BIN" qa --dataroot "$WORK/sim" --out "$WORK/qa_dense.jsonl" --seed 11 --jobs 2 --localization 3 \
-  --object-identification 2 --object-identification-prob 1.0 --single-step 4 --multi-step 4 --maneuver 3 \
-  --stats "$WORK/qa_dense_stats.md"
+# The base model's data, regenerated bit for bit (the hashes equal those in assets/model/stages/).
+data_stages
 stage "subset_$KEYFRAMES" "qa_train_$KEYFRAMES.jsonl" \
   python3 assets/model/subset_qa.py "$WORK/qa_dense.jsonl" "$WORK/qa.jsonl" "$KEYFRAMES" "$WORK/qa_train_$KEYFRAMES.jsonl"
 

@@ -42,6 +42,17 @@ inline void add_box_points(Scene& s, const Box& b, std::mt19937& rng) {
   }
 }
 
+// The id, dataset, split, scan and task of the n-th record of scene `s`.
+inline QaRecord synthetic_record(const Scene& s, Task task, int n) {
+  QaRecord r;
+  r.id = s.sample_token + "/" + task_name(task) + "/" + std::to_string(n);
+  r.dataset = "sim";
+  r.split = s.split;
+  r.sample_token = s.sample_token;
+  r.task = task;
+  return r;
+}
+
 // `n_scenes` scenes, the first `n_train` in split "train", the rest "val".
 inline SyntheticSet make_synthetic_set(int n_scenes, int n_train, unsigned seed) {
   SyntheticSet set;
@@ -85,12 +96,7 @@ inline SyntheticSet make_synthetic_set(int n_scenes, int n_train, unsigned seed)
     }
     int nrec = 0;
     for (const auto& b : s.boxes) {  // object identification for every box
-      QaRecord r;
-      r.id = s.sample_token + "/object_identification/" + std::to_string(nrec++);
-      r.dataset = "sim";
-      r.split = s.split;
-      r.sample_token = s.sample_token;
-      r.task = Task::object_identification;
+      QaRecord r = synthetic_record(s, Task::object_identification, nrec++);
       r.question = "What object is at (" + fmt_bin(b.x) + ", " + fmt_bin(b.y) + ")?";
       r.answer = std::string(class_name(b.cls));
       r.target = QaObject{r.answer, {b.x, b.y}, b.token};
@@ -102,12 +108,7 @@ inline SyntheticSet make_synthetic_set(int n_scenes, int n_train, unsigned seed)
       for (const auto& b : s.boxes)
         if (b.cls == cls && (!best || std::hypot(b.x, b.y) < std::hypot(best->x, best->y))) best = &b;
       if (!best) continue;
-      QaRecord r;
-      r.id = s.sample_token + "/localization/" + std::to_string(nrec++);
-      r.dataset = "sim";
-      r.split = s.split;
-      r.sample_token = s.sample_token;
-      r.task = Task::localization;
+      QaRecord r = synthetic_record(s, Task::localization, nrec++);
       r.question = "Where is the closest " + std::string(class_name(cls)) + " to the ego vehicle?";
       r.answer = "<loc>";
       r.target = QaObject{std::string(class_name(cls)), {best->x, best->y}, best->token};
@@ -131,12 +132,7 @@ inline void add_reference_records(SyntheticSet& set) {
         if (&b != &ref && (!tgt || std::hypot(b.x - ref.x, b.y - ref.y) < std::hypot(tgt->x - ref.x, tgt->y - ref.y)))
           tgt = &b;
       if (!tgt) continue;
-      QaRecord r;
-      r.id = s.sample_token + "/single_step/" + std::to_string(nrec++);
-      r.dataset = "sim";
-      r.split = s.split;
-      r.sample_token = s.sample_token;
-      r.task = Task::single_step;
+      QaRecord r = synthetic_record(s, Task::single_step, nrec++);
       r.question = "What is in front of the " + std::string(class_name(ref.cls)) + " at (" + fmt_bin(ref.x) + ", " +
                    fmt_bin(ref.y) + ")?";
       r.answer = std::string(class_name(tgt->cls)) + " <loc>";

@@ -11,17 +11,14 @@
 #include "model/net/evaluator.h"
 #include "model/net/inference.h"
 #include "model/net/trainer.h"
+#include "sanitized.h"
 #include "synthetic.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-#ifdef SL_SANITIZED_BUILD
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
+using model::testing::kSanitized;
 
 TEST(TrainHops, TinyModelLearnsToRetrieveTheReference) {
   auto set = model::testing::make_synthetic_set(/*scenes=*/40, /*train=*/40, /*seed=*/23);

@@ -12,19 +12,14 @@
 #include "model/net/evaluator.h"
 #include "model/net/inference.h"
 #include "model/net/trainer.h"
+#include "sanitized.h"
 #include "synthetic.h"
 
 namespace {
 
 namespace fs = std::filesystem;
 
-// Under ASan + UBSan (scripts/test.sh) a step is ~7x slower: that build trains a tenth of the
-// steps and checks everything but how much the model learned.
-#ifdef SL_SANITIZED_BUILD
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
+using model::testing::kSanitized;
 
 double mean(const std::vector<double>& v, size_t b, size_t e) {
   double s = 0;
