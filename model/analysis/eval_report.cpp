@@ -152,6 +152,7 @@ std::string report_to_json(const EvalReport& r) {
           c["given_j_star"].push_back(pct(m.ceiling_given_j_star[k], m.failures.total));
           c["best_proposal"].push_back(pct(m.ceiling_best_proposal[k], m.failures.total));
         }
+        c["is_a_bound"] = r.ceiling_is_bound;
       }
     }
     if (task == Task::single_step || task == Task::multi_step || task == Task::object_identification)
@@ -219,6 +220,9 @@ std::string report_tables(const EvalReport& r) {
       os << "| " << task_name(t) << " | " << n << " | " << three(m.prl_within) << " | " << three(m.ceiling_given_j_star)
          << " | " << three(m.ceiling_best_proposal) << " |\n";
     }
+    if (!r.ceiling_is_bound)
+      os << "\nThis model adds a learned offset to p^, which can leave the hull of N_ref: the ceiling "
+            "columns measure the hull, not a bound on this model.\n";
   }
   os << "\n| exact match | n | acc (%) |\n|---|---|---|\n";
   auto row = [&](const char* name, int n, int a) {

@@ -58,6 +58,9 @@ struct EvalReport {
   // score: latency is the traces' own timing_ms (lm + prl, and encoder per scan), memory unknown.
   bool timing_from_traces = false;
   ObjectShares object_shares;   // zero-shot readout: proposals (and argmax-alpha) on annotated objects
+  // false where the model adds a learned offset to p^ (prl_keype_offset, _hops_offset): p^ can
+  // then leave the hull of N_ref, and the "PRL ceiling" columns are no bound on it.
+  bool ceiling_is_bound = true;
   // eval --shard i/n: the report of shard i (count 1 = the whole run). A shard report also
   // writes the raw data merge-reports needs ("merge_data").
   int shard_index = 0, shard_count = 1;

@@ -62,6 +62,7 @@ void add_merge_data_json(const EvalReport& r, ojson& j) {
   d["shard"] = shard_name(r.shard_index, r.shard_count);
   d["shard_index"] = r.shard_index;
   d["shard_count"] = r.shard_count;
+  d["ceiling_is_bound"] = r.ceiling_is_bound;
   for (int k = 0; k < kNumTasks; ++k) {
     const TaskMetrics& m = r.tasks[k];
     ojson o;
@@ -131,6 +132,11 @@ EvalReport shard_report_from_json(const std::string& text, const std::string& pa
     const auto& v = need(j, key, path, "");
     if (!v.is_string()) bad(path, key, "a string");
     *into = v.get<std::string>();
+  }
+  if (j.contains("merge_data") && j["merge_data"].is_object() && j["merge_data"].contains("ceiling_is_bound")) {
+    const auto& v = j["merge_data"]["ceiling_is_bound"];
+    if (!v.is_boolean()) bad(path, "merge_data.ceiling_is_bound", "true or false");
+    r.ceiling_is_bound = v.get<bool>();
   }
   r.queries = get_int(j, "queries", path, "");
   r.scans = get_int(j, "scans", path, "");
@@ -217,6 +223,7 @@ EvalReport merge_shard_reports(const std::vector<EvalReport>& shards, const std:
   m.checkpoint = first.checkpoint;
   m.variant = first.variant;
   m.split = first.split;
+  m.ceiling_is_bound = first.ceiling_is_bound;
   m.shard_count = n;
   for (int i = 0; i < n; ++i) {  // in shard order: the unsharded run's order of scans
     const EvalReport& r = shards[by_index[i]];

@@ -32,6 +32,7 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
   EvalReport rep;
   rep.checkpoint = session.checkpoint_path();
   rep.variant = variant_name(session.variant());
+  rep.ceiling_is_bound = !variant_has_offset(session.variant());
   rep.split = opt.split;
   std::map<std::string, Scene*> by_token;
   for (auto& s : scenes) by_token[s.sample_token] = &s;

@@ -5,6 +5,9 @@
 
 #include "analysis_fixtures.h"
 #include "model/analysis/eval_report.h"
+#include "model/analysis/report_merge.h"
+
+#include <nlohmann/json.hpp>
 #include "model/analysis/trace_checks.h"
 
 namespace {
@@ -49,6 +52,31 @@ TEST(ScoreTraces, CountsEveryTraceOfTheSplitOnce) {
   EXPECT_DOUBLE_EQ(rep.mean_encode_ms, 90);
   EXPECT_NE(report_tables(rep).find("from the traces' timing_ms"), std::string::npos);
   EXPECT_EQ(report_to_json(rep).find("peak_rss_mb"), std::string::npos);
+}
+
+// A model with a learned offset can leave the hull: its report says the ceiling columns are
+// no bound, in the tables, the JSON, and a merged report of its shards.
+TEST(ScoreTraces, ACeilingThatIsNoBoundIsSaidSo) {
+  std::vector<QaRecord> recs = {coord_record("a", Task::localization, 10, 0)};
+  std::vector<Trace> traces = {hit_trace("a", 10.2f)};
+  ScoreOptions opt;
+  opt.split = "val";
+  EvalReport rep = score_traces(traces, recs, {}, opt, "t.jsonl");
+  auto bound_in_json = [](const EvalReport& r) {
+    const auto j = nlohmann::json::parse(report_to_json(r));
+    return j.at("tasks").at("localization").at("prl_ceiling").at("is_a_bound").get<bool>();
+  };
+  EXPECT_EQ(report_tables(rep).find("not a bound"), std::string::npos);
+  EXPECT_TRUE(bound_in_json(rep));
+  rep.ceiling_is_bound = false;
+  rep.timing_from_traces = false;  // as eval writes it: with its own latency and memory
+  EXPECT_NE(report_tables(rep).find("not a bound on this model"), std::string::npos);
+  EXPECT_FALSE(bound_in_json(rep));
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(report_to_json(rep));
+  add_merge_data_json(rep, j);
+  const EvalReport back = shard_report_from_json(j.dump(), "shard.json");
+  EXPECT_FALSE(back.ceiling_is_bound);
+  EXPECT_FALSE(merge_shard_reports({back}, {"shard.json"}).ceiling_is_bound);
 }
 
 TEST(ScoreTraces, TheTargetBoxDecidesPositivesWhereTheScanIsKnown) {
