@@ -88,6 +88,7 @@ EvalReport score_traces(const std::vector<Trace>& traces, const std::vector<QaRe
   std::set<std::string> models, variants, scans, seen, shares_scans;
   double sum_q = 0, sum_e = 0;
   for (const Trace& t : traces) {
+    if (t.offset) rep.ceiling_is_bound = false;  // the model adds an offset: p^ can leave the hull
     auto it = by_id.find(t.qa_id);
     if (it == by_id.end())
       throw std::runtime_error(traces_path + ": qa_id '" + t.qa_id + "' is not a record of the QA file");
