@@ -46,6 +46,10 @@ struct Checker {
   }
 
   const Box& box(int i) const { return scene.boxes[e.box[i]]; }
+  // An object in words, as the questions name it: "the car at (3.25, 10.50)".
+  std::string describe(int i) const {
+    return "the " + std::string(class_name(e.cls[i])) + " at " + format_xy(e.x[i], e.y[i]);
+  }
   const PairTable& pairs() {
     if (!table) table = build_pair_table(e);
     return *table;
@@ -59,7 +63,8 @@ struct Checker {
     }
     auto it = by_token.find(v->annotation_token);
     if (it == by_token.end()) {
-      errs.push_back(std::string(field) + " " + v->annotation_token + " is not an eligible object of this keyframe");
+      errs.push_back(std::string(field) + ", the " + v->cls + " at " + format_xy(v->xy[0], v->xy[1]) +
+                     ", is not an eligible object of this keyframe (annotation '" + v->annotation_token + "')");
       return -1;
     }
     const Box& b = box(it->second);
@@ -84,10 +89,10 @@ struct Checker {
       if (p.reject == PairReject::ambiguity)
         why += " (2nd candidate " + num(p.dist2, 2) + " m vs " + num(p.dist1, 2) + " m)";
       else if (p.other >= 0)
-        why += " (" + box(p.other).token + ")";
+        why += " (" + describe(p.other) + ")";
       return which + " is not a valid pair: " + why;
     }
-    if (p.target != expect) return std::string(role) + " should be " + box(p.target).token;
+    if (p.target != expect) return std::string("the ") + role + " should be " + describe(p.target);
     return "";
   }
 
@@ -118,7 +123,7 @@ struct Checker {
     for (int o = 0; o < e.size(); ++o) {
       const double d = bev_dist(e.x[o], e.y[o], e.x[t], e.y[t]);
       if (o != t && d < kQaIsolationRadius) {
-        errs.push_back("not isolated: " + box(o).token + " within " + num(d, 2) + " m");
+        errs.push_back("not isolated: " + describe(o) + " within " + num(d, 2) + " m");
         break;
       }
     }

@@ -73,7 +73,7 @@ TEST(QaCheck, NamesEachBrokenRule) {
   oid.target->cls = "bus";
   EXPECT_TRUE(mentions(check_qa_record(s, oid), "target.class bus but the box is car"));
   oid = make_identification(s, e, idx("m"), 0);
-  EXPECT_TRUE(mentions(check_qa_record(s, oid), "not isolated"));
+  EXPECT_TRUE(mentions(check_qa_record(s, oid), "not isolated: the car at ("));  // in words, not a token
   oid.query_xy = std::array<double, 2>{1.0, 1.0};
   EXPECT_TRUE(mentions(check_qa_record(s, oid), "query_xy"));
 
