@@ -273,7 +273,7 @@ void draw_triage_panel(AppState& s, const ScreenRect& r) {
   if (s.triage.dirty) refresh_triage(s);
   draw_filters(s);
   if (s.triage.view_dirty) apply_triage_filter(s);
-  if (const std::string mismatch = dataroot_mismatch(s.data); !mismatch.empty()) {
+  if (const std::string& mismatch = s.data.mismatch; !mismatch.empty()) {
     ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 80, 0, 255));
     ImGui::TextWrapped("%s", mismatch.c_str());
     ImGui::PopStyleColor();

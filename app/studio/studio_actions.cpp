@@ -144,7 +144,7 @@ bool open_qa_action(AppState& s, const std::string& path) {
         s.triage.dirty = true;
       },
       [&] {
-        const std::string mismatch = dataroot_mismatch(s.data);
+        const std::string& mismatch = s.data.mismatch;
         return "opened " + path + ": " + std::to_string(s.data.records.size()) + " records" +
                (restored.empty() ? "" : "; " + restored) + (mismatch.empty() ? "" : "; " + mismatch);
       });

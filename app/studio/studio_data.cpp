@@ -22,6 +22,7 @@ void open_dataroot(StudioData& d, const std::string& dataroot, const std::string
   d.scene = model::Scene{};
   d.scene_token.clear();
   d.scene_error.clear();
+  d.mismatch = dataroot_mismatch(d);
 }
 
 void open_qa(StudioData& d, const std::string& path) {
@@ -35,6 +36,7 @@ void open_qa(StudioData& d, const std::string& path) {
   d.records = std::move(records);
   d.record_by_id = std::move(by_id);
   d.qa_path = path;
+  d.mismatch = dataroot_mismatch(d);
 }
 
 TraceSet traces_from(std::vector<model::Trace> traces, const std::string& label) {

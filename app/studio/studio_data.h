@@ -34,6 +34,7 @@ struct StudioData {
   std::string qa_path;
   std::vector<model::QaRecord> records;  // as read from the file (the source is never modified)
   std::unordered_map<std::string, size_t> record_by_id;
+  std::string mismatch;  // dataroot_mismatch() of the open pair, kept current by open_dataroot / open_qa
 
   // The keyframe of the selected record with its points (empty scene when unknown).
   model::Scene scene;

@@ -13,7 +13,7 @@ nuScenes devkit renders BEV (mpl_bev.py), in one run, the two alternating, N tim
 
 Prints medians of wall time and of CPU time (user + sys of the process and its threads;
 steadier than wall time when other jobs share the cores), their ratios, and the load
-average before and after. Goal (figures issue): matplotlib / spatiallidar >= 20 for (a).
+average before and after. Goal: matplotlib / spatiallidar >= 20 for (a).
 
 usage: bench_render.py [--bin build/app/cli/spatiallidar] [--repeats 7] [--batch 10]
 Simulates one scene of --batch keyframes with `spatiallidar sim` (the first seed with a

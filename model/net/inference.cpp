@@ -3,6 +3,7 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <optional>
 #include <stdexcept>
 
 #include "model/net/checkpoint.h"
@@ -102,6 +103,7 @@ Trace InferenceSession::answer(const std::string& question, const std::string& q
   std::vector<int> loc_pos;          // index in ids of each generated <loc>
   std::vector<torch::Tensor> h_locs;  // its hidden state (1,d), once the LM has run over it
   std::vector<std::pair<int, torch::Tensor>> feedback;  // (position, (d)) hop feedback inputs
+  std::optional<PrlOutput> last_readout;  // PRL of the newest <loc>, where the loop already ran it
   for (int k = 0; k <= max_new; ++k) {
     auto x = torch::tensor(std::vector<int64_t>(ids.begin(), ids.end()), torch::kLong).unsqueeze(0);  // (1,T)
     torch::Tensor extra;
@@ -114,6 +116,7 @@ Trace InferenceSession::answer(const std::string& question, const std::string& q
       h_locs.push_back(hidden[0][loc_pos.back()].unsqueeze(0));  // (1,d)
       if (hops && static_cast<int>(h_locs.size()) <= kMaxHops) {
         auto out = m.model->prl->forward(h_locs.back(), m.st.props, m.st.tokens.F, m.st.tokens.c);
+        last_readout = out;
         static const char* kRoles[] = {"reference", "intermediate"};
         TraceHop hop;
         hop.role = kRoles[h_locs.size() - 1];
@@ -170,7 +173,9 @@ Trace InferenceSession::answer(const std::string& question, const std::string& q
       tr.pred_xy = Vec2f{p[0].item<float>(), p[1].item<float>()};
     } else if (variant_uses_prl(m.cfg.variant)) {
       const auto& pr = m.st.props;
-      auto out = m.model->prl->forward(h_loc, pr, m.st.tokens.F, c);
+      // The answer's readout: the loop ran it already where it was within the first kMaxHops.
+      const bool ran = last_readout && h_locs.size() <= static_cast<size_t>(kMaxHops);
+      auto out = ran ? *last_readout : m.model->prl->forward(h_loc, pr, m.st.tokens.F, c);
       auto o = pr.o.accessor<float, 2>();
       auto p = pr.p.accessor<float, 2>();
       auto s = out.s[0].contiguous();

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The studio driven like a person under Xvfb (issue 6, "Done when"): start the real program,
+"""The studio driven like a person under Xvfb: start the real program,
 select a record, toggle a layer, mark it verified, undo, redo with xdotool; take screenshots with
 `import -window root` and check the pictures (pixels of the canvas and the table) and the journal.
 Then SIGKILL it in the middle of annotating and show that reopening restores every journaled change.
