@@ -68,6 +68,9 @@ void draw_record_summary(AppState& s, bool with_trace) {
                        100.0 * z.proposal_share());
     ImGui::TextWrapped("argmax-alpha proposal j=%d: %s", model::argmax_alpha(*t),
                        z.argmax_on_object ? "on an annotated object" : "on no annotated object");
+    if (z.tokens > 0)
+      ImGui::TextWrapped("point tokens on objects: %d of %d (%.0f %%)", z.tokens_on_object, z.tokens,
+                         100.0 * z.token_share());
   }
   // Where each hop of a multi-hop model landed, against the object the question names for it.
   for (size_t k = 0; k < t->hops.size(); ++k) {

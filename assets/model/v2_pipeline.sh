@@ -9,6 +9,9 @@
 #   KEYFRAMES  train keyframes whose questions are used (every k-th of the 7600)
 #   TIME_BUDGET  safety stop per run, seconds
 #   INIT       the model every run starts from (default: the base model, from git)
+#   CFG        the training config (default: assets/model/finetune_config.json)
+#   TAG        appended to every run's stage and file names, so a second round of runs
+#              (another INIT or CFG) sits beside the first in the same WORK (default: none)
 # Stages as in train_pipeline.sh: a finished one leaves WORK/stages/<name>.done (its command
 # and the sha256 of its outputs) and is skipped; an interrupted training stage resumes exactly
 # from its own checkpoint when the script runs again.
@@ -22,7 +25,8 @@ TIME_BUDGET=${TIME_BUDGET:-5400}
 # The base prl_keype model (2026-12-16) that every run continues; it was the shipped checkpoint
 # until this run replaced it, so it is taken from that commit unless INIT names a file.
 INIT=${INIT:-$WORK/base_prl_keype.ckpt}
-CFG=assets/model/finetune_config.json
+CFG=${CFG:-assets/model/finetune_config.json}
+TAG=${TAG:-}
 export OMP_WAIT_POLICY=PASSIVE
 mkdir -p "$WORK/stages"
 [ -f "$INIT" ] || git show c786309:assets/model/spatiallidar_lm.ckpt > "$INIT"
@@ -38,21 +42,21 @@ stage "subset_$KEYFRAMES" "qa_train_$KEYFRAMES.jsonl" \
 
 run() {  # run VARIANT
   # shellcheck disable=SC2046
-  stage "train_$1" "$1.ckpt" \
+  stage "train_$1$TAG" "$1$TAG.ckpt" \
     "$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa_train_$KEYFRAMES.jsonl" --variant "$1" --config "$CFG" \
-    --out "$WORK/$1.ckpt" --export "$WORK/$1.export.ckpt" --max-steps "$STEPS" --epochs 1000 --threads 1 \
-    --save-every 200 --log-every 20 --time-budget "$TIME_BUDGET" --log "$WORK/train_$1.log" --quiet \
-    $(start_flag "$WORK/$1.ckpt")
+    --out "$WORK/$1$TAG.ckpt" --export "$WORK/$1$TAG.export.ckpt" --max-steps "$STEPS" --epochs 1000 --threads 1 \
+    --save-every 200 --log-every 20 --time-budget "$TIME_BUDGET" --log "$WORK/train_$1$TAG.log" --quiet \
+    $(start_flag "$WORK/$1$TAG.ckpt")
 }
 pids=""
 for v in $VARIANTS; do
-  run "$v" > "$WORK/run_$v.out" 2>&1 &
+  run "$v" > "$WORK/run_$v$TAG.out" 2>&1 &
   pids="$pids $!"
 done
 for p in $pids; do wait "$p"; done
 
 for v in $VARIANTS; do
-  stage "eval_$v" "eval_val_$v.json" \
-    "$BIN" eval --checkpoint "$WORK/$v.export.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --split val \
-    --out "$WORK/eval_val_$v.json" --md "$WORK/eval_val_$v.md" --traces "$WORK/traces_val_$v.jsonl"
+  stage "eval_$v$TAG" "eval_val_$v$TAG.json" \
+    "$BIN" eval --checkpoint "$WORK/$v$TAG.export.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --split val \
+    --out "$WORK/eval_val_$v$TAG.json" --md "$WORK/eval_val_$v$TAG.md" --traces "$WORK/traces_val_$v$TAG.jsonl"
 done

@@ -175,6 +175,10 @@ std::string report_to_json(const EvalReport& r) {
     z["proposal_share"] = r.object_shares.proposal_share();
     z["coordinate_questions"] = r.object_shares.questions;
     z["argmax_alpha_share"] = r.object_shares.argmax_share();
+    if (r.object_shares.tokens > 0) {
+      z["tokens"] = r.object_shares.tokens;
+      z["token_share"] = r.object_shares.token_share();
+    }
   }
   if (r.shard_count > 1 && r.shard_timings.empty()) add_merge_data_json(r, j);
   return j.dump(2);

@@ -20,6 +20,10 @@ int argmax_alpha(const Trace& trace) {
 }
 
 void add_scan_proposals(const Scene& scene, const Trace& trace, ObjectShares& into) {
+  for (const Vec2f& c : trace.token_c) {
+    ++into.tokens;
+    into.tokens_on_object += on_annotated_object(scene, c);
+  }
   for (const TraceProposal& p : trace.proposals) {
     ++into.proposals;
     into.proposals_on_object += on_annotated_object(scene, p.p);
@@ -34,11 +38,14 @@ void add_question_argmax(const Scene& scene, const Trace& trace, ObjectShares& i
 }
 
 std::string object_shares_line(const ObjectShares& s) {
-  char b[256];
-  std::snprintf(b, sizeof b,
-                "proposals on annotated objects (box + 0.5 m): %.1f %% of %d; argmax-alpha proposal on an object: %d of "
-                "%d coordinate questions (%.1f %%)",
-                100.0 * s.proposal_share(), s.proposals, s.argmax_on_object, s.questions, 100.0 * s.argmax_share());
+  char b[320];
+  int n = std::snprintf(b, sizeof b,
+                        "proposals on annotated objects (box + 0.5 m): %.1f %% of %d; argmax-alpha proposal on an object: "
+                        "%d of %d coordinate questions (%.1f %%)",
+                        100.0 * s.proposal_share(), s.proposals, s.argmax_on_object, s.questions,
+                        100.0 * s.argmax_share());
+  if (s.tokens > 0 && n > 0 && n < static_cast<int>(sizeof b))
+    std::snprintf(b + n, sizeof b - n, "; point tokens on objects: %.1f %% of %d", 100.0 * s.token_share(), s.tokens);
   return b;
 }
 

@@ -20,20 +20,23 @@ bool on_annotated_object(const Scene& scene, const Vec2f& xy, double margin = kO
 int argmax_alpha(const Trace& trace);
 
 struct ObjectShares {
+  int tokens = 0, tokens_on_object = 0;        // over scans: the point tokens the LM and PRL see
   int proposals = 0, proposals_on_object = 0;  // over scans: every proposal of one trace per scan
   int questions = 0, argmax_on_object = 0;     // coordinate questions with proposals
+  double token_share() const { return tokens ? double(tokens_on_object) / tokens : 0.0; }
   double proposal_share() const { return proposals ? double(proposals_on_object) / proposals : 0.0; }
   double argmax_share() const { return questions ? double(argmax_on_object) / questions : 0.0; }
 };
 
-// Adds one scan's proposals (from any of its traces: the centres do not depend on the
-// question) to `into`.
+// Adds one scan's point tokens and proposals (from any of its traces: neither depends on the
+// question) to `into`. The token share says whether a low proposal share is lost at token
+// selection (the segmentation head) or at the proposal scores a_i.
 void add_scan_proposals(const Scene& scene, const Trace& trace, ObjectShares& into);
 // Adds one coordinate question's argmax-alpha proposal to `into`.
 void add_question_argmax(const Scene& scene, const Trace& trace, ObjectShares& into);
 
 // "proposals on annotated objects (box + 0.5 m): 21.0 % of 96; argmax-alpha proposal on an
-// object: 3 of 9 coordinate questions (33.3 %)"
+// object: 3 of 9 coordinate questions (33.3 %); point tokens on objects: 18.0 % of 384"
 std::string object_shares_line(const ObjectShares& s);
 
 }  // namespace model

@@ -87,6 +87,8 @@ void add_merge_data_json(const EvalReport& r, ojson& j) {
   z["proposals_on_object"] = r.object_shares.proposals_on_object;
   z["questions"] = r.object_shares.questions;
   z["argmax_on_object"] = r.object_shares.argmax_on_object;
+  z["tokens"] = r.object_shares.tokens;
+  z["tokens_on_object"] = r.object_shares.tokens_on_object;
 }
 
 void add_shard_timings_json(const EvalReport& r, ojson& j) {
@@ -194,6 +196,11 @@ EvalReport shard_report_from_json(const std::string& text, const std::string& pa
   r.object_shares.proposals_on_object = get_int(z, "proposals_on_object", path, "merge_data.object_shares.");
   r.object_shares.questions = get_int(z, "questions", path, "merge_data.object_shares.");
   r.object_shares.argmax_on_object = get_int(z, "argmax_on_object", path, "merge_data.object_shares.");
+  // Reports written before the token share existed have none: counted as no tokens.
+  if (z.contains("tokens")) {
+    r.object_shares.tokens = get_int(z, "tokens", path, "merge_data.object_shares.");
+    r.object_shares.tokens_on_object = get_int(z, "tokens_on_object", path, "merge_data.object_shares.");
+  }
   return r;
 }
 
@@ -259,6 +266,8 @@ EvalReport merge_shard_reports(const std::vector<EvalReport>& shards, const std:
     m.object_shares.proposals_on_object += r.object_shares.proposals_on_object;
     m.object_shares.questions += r.object_shares.questions;
     m.object_shares.argmax_on_object += r.object_shares.argmax_on_object;
+    m.object_shares.tokens += r.object_shares.tokens;
+    m.object_shares.tokens_on_object += r.object_shares.tokens_on_object;
     m.shard_timings.push_back({r.shard_index, n, r.queries, r.scans, r.mean_query_ms, r.mean_encode_ms, r.peak_rss_mb});
   }
   return m;

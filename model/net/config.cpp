@@ -75,7 +75,7 @@ NetConfig tiny_config() {
   X(R) X(d_attn) X(min_ref_points) X(lambda_prl) X(lambda_con) X(tau) X(pos_box_margin)      \
   X(pos_radius_no_box) X(lr_lm) X(lr_encoder) X(weight_decay) X(warmup_ratio) X(adam_beta1)  \
   X(adam_beta2) X(epochs) X(scans_per_step) X(freeze_encoder) X(grad_clip) X(near_range) \
-  X(offset_bound)
+  X(offset_bound) X(seed_min_fg)
 
 namespace {
 
@@ -157,6 +157,7 @@ void validate_config(const NetConfig& c, const std::string& where) {
   whole("d_attn", c.d_attn, 1, 2048);
   whole("min_ref_points", c.min_ref_points, 0, 65536);
   real("offset_bound", c.offset_bound, 0, 100, true);
+  real("seed_min_fg", c.seed_min_fg, 0, 0.9999f, false);
   real("lambda_prl", c.lambda_prl, 0, 1000, false);
   real("lambda_con", c.lambda_con, 0, 1000, false);
   real("tau", c.tau, 0, 100, true);

@@ -62,6 +62,9 @@ struct NetConfig {
   float R = 54.0f;
   int d_attn = 64;
   int min_ref_points = 3;               // fewer than this in N_ref -> fall back to p~
+  // Foreground seed gate [ours]: NMS seeds only from tokens whose foreground probability (the
+  // segmentation head's) is at least this; 0 = the paper's seeds from every token.
+  float seed_min_fg = 0.0f;
   // prl_keype_offset only: p^ += offset_bound * tanh(MLP([h_loc, f_j*, phi(p^)])), so each
   // component of the offset lies within [-offset_bound, offset_bound] metres.
   float offset_bound = 3.0f;

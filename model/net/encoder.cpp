@@ -97,14 +97,15 @@ EncoderOutput PointEncoderImpl::forward(const EncoderInput& in) {
 
 PointTokens PointEncoderImpl::select_tokens(const EncoderOutput& out, const EncoderInput& in) const {
   const int64_t V = out.F.size(0);
+  // log p_fg: the log-probability mass on the lidarseg categories of the 8 classes.
+  auto fg_idx = torch::tensor(foreground_lidarseg_classes(), torch::kLong).clamp_max(cfg.num_seg_classes - 1);
+  auto lse_all = torch::logsumexp(out.seg_logits.detach(), 1);
+  auto log_fg = torch::logsumexp(out.seg_logits.detach().index_select(1, fg_idx), 1) - lse_all;  // (V_L)
   torch::Tensor keep;
   if (V <= cfg.max_tokens) {
     keep = torch::arange(V, torch::kLong);
   } else {
-    auto fg_idx = torch::tensor(foreground_lidarseg_classes(), torch::kLong).clamp_max(cfg.num_seg_classes - 1);
-    auto lse_all = torch::logsumexp(out.seg_logits.detach(), 1);
-    auto lse_fg = torch::logsumexp(out.seg_logits.detach().index_select(1, fg_idx), 1);
-    keep = std::get<1>(torch::topk(lse_fg - lse_all, cfg.max_tokens));  // (P)
+    keep = std::get<1>(torch::topk(log_fg, cfg.max_tokens));  // (P)
   }
   // Serialized (z-order) order of the kept tokens, so the LM prefix follows the curve.
   auto rank = in.final_serial_rank.index_select(0, keep);
@@ -113,6 +114,7 @@ PointTokens PointEncoderImpl::select_tokens(const EncoderOutput& out, const Enco
   t.index = keep;
   t.c = out.xyz.index_select(0, keep).slice(1, 0, 2);  // (P,2)
   t.F = out.F.index_select(0, keep);                   // (P,C)
+  t.p_fg = log_fg.index_select(0, keep).exp();         // (P)
   return t;
 }
 

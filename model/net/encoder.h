@@ -29,6 +29,8 @@ struct PointTokens {
   torch::Tensor c;        // (P,2) BEV centroid of each token's points, metres
   torch::Tensor F;        // (P,C) features
   torch::Tensor index;    // (P) index into the final voxel level
+  torch::Tensor p_fg;     // (P) foreground probability of the segmentation head (the 8 classes'
+                          //     lidarseg categories); undefined for tokens made by hand
 };
 
 struct EncoderOutput {

@@ -7,8 +7,10 @@
 
 namespace model::net {
 
-torch::Tensor nms_seeds(const torch::Tensor& a, const torch::Tensor& c, int M, double r_nms) {
+torch::Tensor nms_seeds(const torch::Tensor& a, const torch::Tensor& c, int M, double r_nms,
+                        const torch::Tensor& candidate) {
   auto order = std::get<1>(torch::sort(a.detach(), 0, /*descending=*/true));
+  if (candidate.defined()) order = order.masked_select(candidate.index_select(0, order));
   auto ord = order.accessor<int64_t, 1>();
   auto cc = c.detach().to(torch::kDouble).contiguous();
   auto ca = cc.accessor<double, 2>();
@@ -27,10 +29,10 @@ torch::Tensor nms_seeds(const torch::Tensor& a, const torch::Tensor& c, int M, d
 }
 
 Proposals aggregate_proposals(const torch::Tensor& a, const torch::Tensor& F, const torch::Tensor& c, int M,
-                              double r_nms, double r_agg) {
+                              double r_nms, double r_agg, const torch::Tensor& candidate) {
   Proposals pr;
   pr.a = a;
-  pr.seeds = nms_seeds(a, c, M, r_nms);
+  pr.seeds = nms_seeds(a, c, M, r_nms, candidate);
   pr.o = c.index_select(0, pr.seeds).detach();                        // (M',2)
   auto d = torch::cdist(pr.o, c.detach());                            // (M',P)
   pr.member = d <= r_agg;
@@ -39,6 +41,13 @@ Proposals aggregate_proposals(const torch::Tensor& a, const torch::Tensor& F, co
   pr.f = torch::matmul(pr.w, F);                                      // (M',C)
   pr.p = torch::matmul(pr.w, c);                                      // (M',2)
   return pr;
+}
+
+torch::Tensor seed_candidates(const torch::Tensor& p_fg, double min_fg) {
+  if (min_fg <= 0 || !p_fg.defined() || p_fg.numel() == 0) return {};
+  auto gate = p_fg.detach() >= min_fg;
+  if (!gate.any().item<bool>()) return {};
+  return gate;
 }
 
 PrlOutput retrieve_and_refine(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& k_pt,
@@ -94,10 +103,10 @@ PrlHeadImpl::PrlHeadImpl(const NetConfig& c, int C) : cfg(c), key_pe(variant_use
   }
 }
 
-Proposals PrlHeadImpl::proposals(const torch::Tensor& F, const torch::Tensor& c) {
+Proposals PrlHeadImpl::proposals(const torch::Tensor& F, const torch::Tensor& c, const torch::Tensor& p_fg) {
   // a_i = g_prop(F_i) + eta * sg(||F_i||)
   auto a = g2->forward(torch::gelu(g1->forward(F))).squeeze(1) + cfg.eta * F.detach().norm(2, 1);  // (P)
-  return aggregate_proposals(a, F, c, cfg.M, cfg.r_nms, cfg.r_agg);
+  return aggregate_proposals(a, F, c, cfg.M, cfg.r_nms, cfg.r_agg, seed_candidates(p_fg, cfg.seed_min_fg));
 }
 
 torch::Tensor PrlHeadImpl::keys(const torch::Tensor& f, const torch::Tensor& p) {

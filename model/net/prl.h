@@ -36,12 +36,20 @@ struct PrlOutput {
 };
 
 // a (P), c (P,2) -> seed indices (M') by descending a_i, suppressing seeds within r_nms
-// of an already chosen one (xy); discrete, no gradient.
-torch::Tensor nms_seeds(const torch::Tensor& a, const torch::Tensor& c, int M, double r_nms);
+// of an already chosen one (xy); discrete, no gradient. `candidate` (P) bool, when given,
+// says which tokens may become seeds (all of them when it is undefined).
+torch::Tensor nms_seeds(const torch::Tensor& a, const torch::Tensor& c, int M, double r_nms,
+                        const torch::Tensor& candidate = {});
 
-// a (P), F (P,C), c (P,2) -> proposals (differentiable in a and F through w_ij).
+// a (P), F (P,C), c (P,2) -> proposals (differentiable in a and F through w_ij). Seeds come
+// from `candidate` as in nms_seeds; the neighbourhoods N(j) hold every token.
 Proposals aggregate_proposals(const torch::Tensor& a, const torch::Tensor& F, const torch::Tensor& c, int M,
-                              double r_nms, double r_agg);
+                              double r_nms, double r_agg, const torch::Tensor& candidate = {});
+
+// The foreground seed gate [ours]: the tokens whose foreground probability p_fg (P) is at
+// least `min_fg`; undefined (no gate) when min_fg <= 0, p_fg is undefined, or no token
+// passes (a scan the segmentation head calls all background keeps the paper's seeds).
+torch::Tensor seed_candidates(const torch::Tensor& p_fg, double min_fg);
 
 // q (Q,d), k (M',d), k_pt (P,d) = F_i W_k', c (P,2) -> PRL output.
 PrlOutput retrieve_and_refine(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& k_pt,
@@ -58,8 +66,9 @@ torch::Tensor contrastive_loss(const torch::Tensor& s, const torch::Tensor& posi
 struct PrlHeadImpl : torch::nn::Module {
   PrlHeadImpl(const NetConfig& cfg, int C);
 
-  // F (P,C), c (P,2) -> proposals
-  Proposals proposals(const torch::Tensor& F, const torch::Tensor& c);
+  // F (P,C), c (P,2), p_fg (P) the tokens' foreground probability (may be undefined) ->
+  // proposals; seeds only where p_fg >= cfg.seed_min_fg (seed_candidates).
+  Proposals proposals(const torch::Tensor& F, const torch::Tensor& c, const torch::Tensor& p_fg = {});
   // h_loc (Q,d_model) -> PRL output over `props` (with the offset for prl_keype_offset)
   PrlOutput forward(const torch::Tensor& h_loc, const Proposals& props, const torch::Tensor& F, const torch::Tensor& c);
   // f (M',C), p (M',2) -> k (M',d_attn) = f W_k (+ W_p phi(p) with Key PE)

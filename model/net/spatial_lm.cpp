@@ -40,7 +40,7 @@ ScanState SpatialLmImpl::prepare(const PointTokens& tokens) {
   st.tokens = tokens;
   st.prefix = project(tokens.F, tokens.c);
   st.cache = lm->run_prefix(st.prefix);
-  if (variant_uses_prl(cfg.variant)) st.props = prl->proposals(tokens.F, tokens.c);
+  if (variant_uses_prl(cfg.variant)) st.props = prl->proposals(tokens.F, tokens.c, tokens.p_fg);
   return st;
 }
 

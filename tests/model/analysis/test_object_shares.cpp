@@ -52,6 +52,20 @@ TEST(ObjectShares, ScanProposalsAndArgmaxPerQuestion) {
   const std::string line = model::object_shares_line(sh);
   EXPECT_NE(line.find("50.0 % of 4"), std::string::npos) << line;
   EXPECT_NE(line.find("1 of 2"), std::string::npos) << line;
+  EXPECT_EQ(line.find("point tokens"), std::string::npos) << "no tokens in these traces: " << line;
+}
+
+TEST(ObjectShares, PointTokensOnObjectsAreCountedOncePerScan) {
+  const auto s = one_box_scene();
+  auto t = trace_with({{{10, 0}, 1.0f}});
+  t.token_c = {{10, 0}, {10.4f, 0.2f}, {0, 0}, {20, 20}, {11.55f, 0}};
+  model::ObjectShares sh;
+  model::add_scan_proposals(s, t, sh);
+  EXPECT_EQ(sh.tokens, 5);
+  EXPECT_EQ(sh.tokens_on_object, 2);
+  EXPECT_DOUBLE_EQ(sh.token_share(), 0.4);
+  const std::string line = model::object_shares_line(sh);
+  EXPECT_NE(line.find("point tokens on objects: 40.0 % of 5"), std::string::npos) << line;
 }
 
 }  // namespace

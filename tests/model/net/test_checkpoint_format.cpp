@@ -90,6 +90,13 @@ TEST(CheckpointFormat, ConfigIsValidatedBeforeAnythingIsBuilt) {
   expect_refused(with("M", -5), w, "'M'");
   expect_refused(with("enc_channels", json::array()), w, "'enc_channels'");
   expect_refused(with("variant", 3), w, "'variant'");
+  expect_refused(with("seed_min_fg", 1.0), w, "'seed_min_fg'");  // no token could ever pass
+  expect_refused(with("seed_min_fg", -0.1), w, "'seed_min_fg'");
+  // A checkpoint without the field (written before the gate existed) keeps the paper's seeds.
+  EXPECT_EQ(model::config_from_json("{}", "old").seed_min_fg, 0.0f);
+  model::NetConfig gated = model::default_config();
+  gated.seed_min_fg = 0.7f;
+  EXPECT_EQ(model::config_from_json(model::config_to_json(gated), "gated").seed_min_fg, 0.7f);
   EXPECT_NO_THROW(model::config_from_json(model::config_to_json(model::default_config()), "default"));
 }
 

@@ -75,6 +75,54 @@ TEST(Prl, NmsAndAggregationMatchHandComputation) {
   EXPECT_NEAR(pr.o[1][1].item<double>(), 10.0, 1e-12);
 }
 
+// The foreground seed gate: only tokens with p_fg >= seed_min_fg become seeds; the
+// neighbourhoods still hold every token, and a scan with no foreground keeps the paper's seeds.
+TEST(Prl, ForegroundGateRestrictsSeedsNotNeighbourhoods) {
+  auto e = example(torch::kDouble);
+  // Token 3 (the highest a_i) and token 5 are background; 0, 2, 4, 7 are foreground.
+  auto p_fg = torch::tensor({0.9, 0.1, 0.8, 0.2, 0.75, 0.3, 0.1, 0.95, 0.1, 0.1}, torch::kDouble);
+  EXPECT_FALSE(seed_candidates(p_fg, 0.0).defined()) << "0 = the paper's seeds";
+  EXPECT_FALSE(seed_candidates(torch::Tensor(), 0.7).defined());
+  EXPECT_FALSE(seed_candidates(p_fg, 0.99).defined()) << "no token passes: no gate";
+  auto gate = seed_candidates(p_fg, 0.7);
+  ASSERT_TRUE(gate.defined());
+  EXPECT_EQ(gate.sum().item<int64_t>(), 4);
+  auto pr = aggregate_proposals(e.a, e.F, e.c, /*M=*/4, /*r_nms=*/2.0, /*r_agg=*/2.5, gate);
+  // Candidates by a_i: 0 (3), 2 (2, within 2 m of 0: suppressed), 4 (0), 7 (0.5) -> 0, 7, 4.
+  ASSERT_EQ(pr.seeds.size(0), 3);
+  EXPECT_EQ(pr.seeds[0].item<int64_t>(), 0);
+  EXPECT_EQ(pr.seeds[1].item<int64_t>(), 7);
+  EXPECT_EQ(pr.seeds[2].item<int64_t>(), 4);
+  // Seed 4's neighbourhood still holds the background token 3 (1 m away), weighted by a_i.
+  EXPECT_EQ(pr.member[2].sum().item<int64_t>(), 2);
+  double f[2], p[2];
+  hand_aggregate({3, 4}, f, p);
+  EXPECT_NEAR(pr.p[2][0].item<double>(), p[0], 1e-12);
+  EXPECT_NEAR(pr.f[2][0].item<double>(), f[0], 1e-12);
+  // Without the gate the same call gives the paper's seeds.
+  auto paper = aggregate_proposals(e.a, e.F, e.c, 4, 2.0, 2.5, seed_candidates(p_fg, 0.0));
+  EXPECT_EQ(paper.seeds[0].item<int64_t>(), 3);
+}
+
+TEST(Prl, HeadGatesSeedsByItsConfig) {
+  model::NetConfig cfg;
+  cfg.variant = model::Variant::prl_keype;
+  cfg.M = 8;
+  torch::manual_seed(4);
+  PrlHead head(cfg, 16);
+  auto F = torch::randn({40, 16});
+  auto c = torch::rand({40, 2}) * 40;
+  auto p_fg = torch::rand({40});
+  auto ungated = head->proposals(F, c, p_fg);  // seed_min_fg = 0: p_fg is ignored
+  EXPECT_TRUE(torch::equal(ungated.seeds, head->proposals(F, c).seeds));
+  head->cfg.seed_min_fg = 0.6f;
+  auto gated = head->proposals(F, c, p_fg);
+  ASSERT_GT(gated.seeds.size(0), 0);
+  for (int64_t k = 0; k < gated.seeds.size(0); ++k)
+    EXPECT_GE(p_fg[gated.seeds[k].item<int64_t>()].item<float>(), 0.6f) << "seed " << k;
+  EXPECT_FALSE(torch::equal(ungated.seeds, gated.seeds));
+}
+
 TEST(Prl, RetrievalRefinementAndFallback) {
   auto e = example(torch::kDouble);
   auto pr = aggregate_proposals(e.a, e.F, e.c, 4, 2.0, 2.5);
