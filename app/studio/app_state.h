@@ -85,10 +85,13 @@ struct TriageState {
   model::TriageFilter filter;
   model::TriageSort sort;
   model::ErrorHistogram histogram;     // side A's errors
+  model::ErrorHistogram difference;    // comparing: error B - error A per row
+  std::vector<std::optional<double>> differences;  // per row, error B - error A
+  int a_right_b_wrong = 0, a_wrong_b_right = 0;  // comparing: over the rows shown without that filter
   std::array<model::FailureCounts, 2> counts;
-  int selected_bar = -1;
+  int selected_bar = -1, selected_difference_bar = -1;
   // Edit buffers of the filter widgets.
-  int task_combo = 0, class_combo = 0, relation_combo = 0, correct_combo = 0, label_combo = 0;
+  int task_combo = 0, class_combo = 0, relation_combo = 0, correct_combo = 0, label_combo = 0, compare_combo = 0;
   bool error_above_on = false;
   float error_above = 1.0f;
   std::string text;

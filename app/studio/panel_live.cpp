@@ -101,7 +101,8 @@ void draw_live_panel(AppState& s, const ScreenRect& r) {
     for (const auto& w : s.live.unknown_words) words += (words.empty() ? "'" : ", '") + w + "'";
     ImGui::TextColored({0.8f, 0.2f, 0.0f, 1.0f}, "Unknown words: %s", words.c_str());
   }
-  ImGui::Checkbox("Compare side by side (A | B, one view)", &s.live.compare);
+  if (ImGui::Checkbox("Compare side by side (A | B, one view)", &s.live.compare))
+    s.triage.view_dirty = true;  // the comparison filters and columns come and go with it
   ImGui::Separator();
   side_result(s, 0);
   if (s.live.compare) {

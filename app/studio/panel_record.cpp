@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <optional>
 
 #include "app/studio/annotation_bridge.h"
@@ -13,6 +14,7 @@
 #include "model/analysis/failure_taxonomy.h"
 #include "model/analysis/prl_ceiling.h"
 #include "model/analysis/query_metrics.h"
+#include "model/analysis/triage_table.h"
 #include "viz/bev_layers.h"
 
 namespace app {
@@ -120,12 +122,49 @@ void draw_record_summary(AppState& s, bool with_trace) {
   }
 }
 
+// Comparing: side B's whole answer for the same record, and how its error differs from A's.
+void draw_side_b_answer(AppState& s) {
+  const model::QaRecord* r = selected_record(s);
+  if (!r || !s.live.compare) return;
+  ImGui::Separator();
+  const model::Trace* t = side_trace(s, 1);
+  if (!t) {
+    ImGui::TextWrapped("B: no trace for this record.");
+    return;
+  }
+  ImGui::TextWrapped("B model: %s (%s)", t->model.c_str(), t->variant.c_str());
+  ImGui::TextWrapped("B answer: %s", t->answer_text.c_str());
+  if (t->pred_class) ImGui::Text("B predicted class: %s", t->pred_class->c_str());
+  if (t->pred_xy) ImGui::Text("B p^ = (%.2f, %.2f)", (*t->pred_xy)[0], (*t->pred_xy)[1]);
+  const auto& rows = s.triage.side_rows;
+  for (size_t i = 0; i < rows[1].size() && i < rows[0].size(); ++i) {
+    if (rows[1][i].record != s.selected) continue;
+    const auto& m = rows[1][i].metrics;
+    char line[160] = "";
+    if (m.error_m) {
+      const auto d = model::error_difference(rows[0][i], rows[1][i]);
+      if (d) std::snprintf(line, sizeof line, "B error %.2f m (B - A = %+.2f m)", *m.error_m, *d);
+      else std::snprintf(line, sizeof line, "B error %.2f m", *m.error_m);
+    } else if (m.answer_correct) {
+      std::snprintf(line, sizeof line, "B yes/no %s", *m.answer_correct ? "right" : "wrong");
+    }
+    if (m.class_correct)
+      std::snprintf(line + std::strlen(line), sizeof line - std::strlen(line), "%sB class %s", line[0] ? ", " : "",
+                    *m.class_correct ? "right" : "wrong");
+    if (line[0]) {
+      ImGui::TextWrapped("%s", line);
+      s.ui_map.note_last_item("record_b_error", line);
+    }
+  }
+}
+
 void draw_record_panel(AppState& s, const ScreenRect& r) {
   if (!begin_fixed_window("Record", r)) {
     ImGui::End();
     return;
   }
   draw_record_summary(s, true);
+  draw_side_b_answer(s);
   ImGui::Separator();
   ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(110, 110, 110, 255));
   ImGui::TextWrapped("Keys: J/K next/previous record, F fit, 1-7 layers, 8 colouring, M measure, "

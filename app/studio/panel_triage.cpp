@@ -4,8 +4,10 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "app/studio/panels.h"
 #include "app/studio/studio_actions.h"
@@ -44,6 +46,17 @@ void draw_filters(AppState& s) {
   ImGui::PushItemWidth(60);
   changed |= ImGui::DragFloat("m##errabove", &t.error_above, 0.05f, 0.0f, 100.0f, "%.2f");
   ImGui::PopItemWidth();
+  if (s.live.compare) {  // the two models on the same records
+    char items[3][48];
+    std::snprintf(items[0], sizeof items[0], "A and B: any");
+    std::snprintf(items[1], sizeof items[1], "A right, B wrong (%d)", t.a_right_b_wrong);
+    std::snprintf(items[2], sizeof items[2], "A wrong, B right (%d)", t.a_wrong_b_right);
+    const char* shown[3] = {items[0], items[1], items[2]};
+    ImGui::PushItemWidth(190);
+    changed |= ImGui::Combo("##compare", &t.compare_combo, shown, 3);
+    ImGui::PopItemWidth();
+    s.ui_map.note_last_item("compare_filter", shown[t.compare_combo]);
+  }
   ImGui::PopItemWidth();
   ImGui::PushItemWidth(-90);
   changed |= ImGui::InputTextWithHint("##search", "search id, question, class, note...", &t.text);
@@ -53,8 +66,10 @@ void draw_filters(AppState& s) {
     t.task_combo = t.class_combo = t.relation_combo = t.correct_combo = t.label_combo = 0;
     t.error_above_on = false;
     t.text.clear();
+    t.compare_combo = 0;
     t.filter.error_range.reset();
-    t.selected_bar = -1;
+    t.filter.difference_range.reset();
+    t.selected_bar = t.selected_difference_bar = -1;
     changed = true;
   }
   if (!changed) return;
@@ -67,6 +82,7 @@ void draw_filters(AppState& s) {
                        ? std::optional<model::LabelStatus>(static_cast<model::LabelStatus>(t.label_combo - 1))
                        : std::nullopt;
   t.filter.error_above = t.error_above_on ? std::optional<double>(t.error_above) : std::nullopt;
+  t.filter.comparison = static_cast<model::Comparison>(t.compare_combo);
   t.filter.text = t.text;
   t.view_dirty = true;
 }
@@ -98,25 +114,53 @@ void draw_table(AppState& s, float height) {
   const ImGuiTableFlags flags = ImGuiTableFlags_Sortable | ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV |
                                 ImGuiTableFlags_ScrollY | ImGuiTableFlags_ScrollX | ImGuiTableFlags_Resizable |
                                 ImGuiTableFlags_SizingFixedFit;
-  // Comparing: side B's error (or right / wrong) in a last column beside A's.
+  // Comparing: side B's error (or right / wrong) and B - A right after A's error.
   const bool both = s.live.compare;
-  const int ncols = both ? 11 : 10;
-  if (!ImGui::BeginTable("triage", ncols, flags, {0, height})) return;
+  using C = model::TriageColumn;
+  std::vector<C> cols = {C::id, C::task, C::relations, C::cls, C::distance, C::error};
+  if (both) cols.insert(cols.end(), {C::error_b, C::error_diff});
+  cols.insert(cols.end(), {C::hit_05, C::hit_1, C::hit_2, C::label});
+  if (!ImGui::BeginTable("triage", static_cast<int>(cols.size()), flags, {0, height})) return;
   ImGui::TableSetupScrollFreeze(1, 1);
-  const model::TriageColumn cols[10] = {model::TriageColumn::id,       model::TriageColumn::task,
-                                        model::TriageColumn::relations, model::TriageColumn::cls,
-                                        model::TriageColumn::distance, model::TriageColumn::error,
-                                        model::TriageColumn::hit_05,   model::TriageColumn::hit_1,
-                                        model::TriageColumn::hit_2,    model::TriageColumn::label};
   char hit_headers[3][16];
   for (int h = 0; h < 3; ++h) std::snprintf(hit_headers[h], sizeof hit_headers[h], "@%g", model::kHitRadii[h]);
-  const char* headers[10] = {"id", "task", "relations", "class", "dist m", both ? "error A" : "error m",
-                             hit_headers[0], hit_headers[1], hit_headers[2], "label"};
-  const float widths[10] = {84, 128, 74, 76, 52, 58, 32, 26, 26, 70};
-  for (int c = 0; c < 10; ++c)
-    ImGui::TableSetupColumn(headers[c], (c == 0 ? ImGuiTableColumnFlags_DefaultSort : 0) | ImGuiTableColumnFlags_WidthFixed,
-                            widths[c], static_cast<ImGuiID>(cols[c]));
-  if (both) ImGui::TableSetupColumn("error B", ImGuiTableColumnFlags_WidthFixed | ImGuiTableColumnFlags_NoSort, 58);
+  auto header = [&](C c) -> const char* {
+    switch (c) {
+      case C::id: return "id";
+      case C::task: return "task";
+      case C::relations: return "relations";
+      case C::cls: return "class";
+      case C::distance: return "dist m";
+      case C::error: return both ? "error A" : "error m";
+      case C::error_b: return "error B";
+      case C::error_diff: return "B - A";
+      case C::hit_05: return hit_headers[0];
+      case C::hit_1: return hit_headers[1];
+      case C::hit_2: return hit_headers[2];
+      default: return "label";
+    }
+  };
+  auto min_width = [](C c) -> float {
+    switch (c) {
+      case C::id: return 84;
+      case C::task: return 128;
+      case C::relations: return 74;
+      case C::cls: return 76;
+      case C::distance: return 52;
+      case C::error: case C::error_b: return 58;
+      case C::error_diff: return 52;
+      case C::hit_05: return 32;
+      case C::hit_1: case C::hit_2: return 26;
+      default: return 70;
+    }
+  };
+  for (size_t c = 0; c < cols.size(); ++c) {
+    // Wide enough for the header and its sort arrow, so no header is cut at any font size.
+    const float w = std::max(min_width(cols[c]), ImGui::CalcTextSize(header(cols[c])).x + ImGui::GetFontSize() +
+                                                     2 * ImGui::GetStyle().CellPadding.x);
+    ImGui::TableSetupColumn(header(cols[c]), (c == 0 ? ImGuiTableColumnFlags_DefaultSort : 0) | ImGuiTableColumnFlags_WidthFixed,
+                            w, static_cast<ImGuiID>(cols[c]));
+  }
   ImGui::TableHeadersRow();
   if (ImGuiTableSortSpecs* spec = ImGui::TableGetSortSpecs()) {
     if (spec->SpecsDirty && spec->SpecsCount > 0) {
@@ -155,28 +199,36 @@ void draw_table(AppState& s, float height) {
         ImGui::SetScrollHereY(0.5f);
         t.scroll_to_selected = false;
       }
-      ImGui::TableSetColumnIndex(1);
-      ImGui::TextUnformatted(model::task_name(row.task));
-      ImGui::TableSetColumnIndex(2);
-      ImGui::TextUnformatted(row.relations_text.c_str());
-      ImGui::TableSetColumnIndex(3);
-      ImGui::TextUnformatted(row.cls.c_str());
-      ImGui::TableSetColumnIndex(4);
-      if (row.metrics.distance_from_ego) {
-        std::snprintf(buf, sizeof buf, "%.1f", *row.metrics.distance_from_ego);
-        ImGui::TextUnformatted(buf);
-      }
-      ImGui::TableSetColumnIndex(5);
-      error_cell(row);
-      for (int h = 0; h < 3; ++h) {
-        ImGui::TableSetColumnIndex(6 + h);
-        ImGui::TextUnformatted(hit_mark(row, h));
-      }
-      ImGui::TableSetColumnIndex(9);
-      ImGui::TextUnformatted(model::label_status_name(row.label));
-      if (both) {
-        ImGui::TableSetColumnIndex(10);
-        error_cell(t.side_rows[1][size_t(t.view[k])]);
+      for (size_t c = 1; c < cols.size(); ++c) {
+        ImGui::TableSetColumnIndex(static_cast<int>(c));
+        switch (cols[c]) {
+          case C::task: ImGui::TextUnformatted(model::task_name(row.task)); break;
+          case C::relations: ImGui::TextUnformatted(row.relations_text.c_str()); break;
+          case C::cls: ImGui::TextUnformatted(row.cls.c_str()); break;
+          case C::distance:
+            if (row.metrics.distance_from_ego) {
+              std::snprintf(buf, sizeof buf, "%.1f", *row.metrics.distance_from_ego);
+              ImGui::TextUnformatted(buf);
+            }
+            break;
+          case C::error: error_cell(row); break;
+          case C::error_b: error_cell(t.side_rows[1][size_t(t.view[k])]); break;
+          case C::error_diff:
+            if (const auto& d = t.differences[size_t(t.view[k])]) {  // green: B is closer
+              std::snprintf(buf, sizeof buf, "%+.2f", *d);
+              ImGui::PushStyleColor(ImGuiCol_Text, *d < 0   ? IM_COL32(0, 140, 70, 255)
+                                                   : *d > 0 ? IM_COL32(200, 40, 0, 255)
+                                                            : IM_COL32(60, 60, 60, 255));
+              ImGui::TextUnformatted(buf);
+              ImGui::PopStyleColor();
+            }
+            break;
+          case C::hit_05: ImGui::TextUnformatted(hit_mark(row, 0)); break;
+          case C::hit_1: ImGui::TextUnformatted(hit_mark(row, 1)); break;
+          case C::hit_2: ImGui::TextUnformatted(hit_mark(row, 2)); break;
+          case C::label: ImGui::TextUnformatted(model::label_status_name(row.label)); break;
+          default: break;
+        }
       }
     }
   }
@@ -221,13 +273,13 @@ void draw_taxonomy(AppState& s) {
   }
 }
 
-void draw_histogram(AppState& s, float height) {
-  auto& t = s.triage;
-  const auto& h = t.histogram;
-  ImGui::Text("Error histogram (m), %d without an error; click a bar to filter", h.missing);
+// Bars of `h` in a w x height box; a click on a bar sets `range` to its [lo, hi) (a second
+// click clears it). `signed_bars`: the first and last bars are open ("< X", "> X").
+void draw_bars(AppState& s, const model::ErrorHistogram& h, std::optional<std::pair<double, double>>& range,
+               int& selected_bar, const char* id, float w, float height, bool signed_bars) {
   const ImVec2 p0 = ImGui::GetCursorScreenPos();
-  const float w = ImGui::GetContentRegionAvail().x, hh = height - 36;
-  ImGui::InvisibleButton("hist", {w, hh + 16});
+  const float hh = height - 36;
+  ImGui::InvisibleButton(id, {w, hh + 16});
   const bool clicked = ImGui::IsItemClicked();
   const ImVec2 m = ImGui::GetIO().MousePos;
   ImDrawList* dl = ImGui::GetWindowDrawList();
@@ -239,28 +291,55 @@ void draw_histogram(AppState& s, float height) {
   for (int b = 0; b < h.num_bins(); ++b) {
     const float x0 = p0.x + b * bw + 1, x1 = p0.x + (b + 1) * bw - 1;
     const float y1 = p0.y + hh, y0 = y1 - (hh - 14) * h.counts[b] / maxc;
-    const bool sel = b == t.selected_bar && t.error_range_active();
+    const bool sel = b == selected_bar && range.has_value();
     const bool over = m.x >= x0 && m.x < x1 && m.y >= p0.y && m.y < p0.y + hh;
     dl->AddRectFilled({x0, y0}, {x1, y1}, sel ? IM_COL32(213, 94, 0, 255) : over ? IM_COL32(86, 180, 233, 255)
                                                                                  : IM_COL32(0, 114, 178, 255));
     char buf[32];
     std::snprintf(buf, sizeof buf, "%d", h.counts[b]);
     dl->AddText({x0 + 2, y0 - 14}, IM_COL32(40, 40, 40, 255), buf);
-    if (b % 2 == 0 || nb <= 6 || b == nb - 1) {  // the open last bar always says where it starts
-      std::snprintf(buf, sizeof buf, b == nb - 1 ? "> %g m" : "%g", h.lo(b));
-      dl->AddText({x0, y1 + 1}, IM_COL32(40, 40, 40, 255), buf);
+    // The open bars always say where they start; signed bars label 0 and the ends only.
+    const bool last = b == nb - 1, first_open = signed_bars && b == 0;
+    const bool label = signed_bars ? (first_open || last || h.lo(b) == 0) : (b % 2 == 0 || nb <= 6 || last);
+    if (label) {
+      if (first_open) std::snprintf(buf, sizeof buf, "< %g", h.hi(b));
+      else std::snprintf(buf, sizeof buf, last ? "> %g m" : "%g", h.lo(b));
+      // Kept inside the box: the last label ends at its right edge, not in the next panel.
+      const float tx = std::min(x0, p0.x + w - ImGui::CalcTextSize(buf).x);
+      dl->AddText({std::max(p0.x, tx), y1 + 1}, IM_COL32(40, 40, 40, 255), buf);
     }
     if (clicked && over) {
       if (sel) {
-        t.filter.error_range.reset();
-        t.selected_bar = -1;
+        range.reset();
+        selected_bar = -1;
       } else {
-        t.filter.error_range = std::make_pair(h.lo(b), h.hi(b));
-        t.selected_bar = b;
+        range = std::make_pair(h.lo(b), h.hi(b));
+        selected_bar = b;
       }
-      t.view_dirty = true;
+      s.triage.view_dirty = true;
     }
   }
+}
+
+void draw_histogram(AppState& s, float height) {
+  auto& t = s.triage;
+  if (!s.live.compare) {
+    ImGui::Text("Error histogram (m), %d without an error; click a bar to filter", t.histogram.missing);
+    draw_bars(s, t.histogram, t.filter.error_range, t.selected_bar, "hist", ImGui::GetContentRegionAvail().x, height,
+              false);
+    return;
+  }
+  // Comparing: A's errors on the left, B - A on the right (negative: B is closer).
+  const float half = ImGui::GetContentRegionAvail().x * 0.5f - 4;
+  ImGui::BeginGroup();
+  ImGui::Text("Error A (m), %d without", t.histogram.missing);
+  draw_bars(s, t.histogram, t.filter.error_range, t.selected_bar, "hist", half, height, false);
+  ImGui::EndGroup();
+  ImGui::SameLine();
+  ImGui::BeginGroup();
+  ImGui::Text("Error B - A (m), %d without both", t.difference.missing);
+  draw_bars(s, t.difference, t.filter.difference_range, t.selected_difference_bar, "hist_diff", half, height, true);
+  ImGui::EndGroup();
 }
 
 }  // namespace
@@ -284,6 +363,11 @@ void draw_triage_panel(AppState& s, const ScreenRect& r) {
     ImGui::SameLine();
     ImGui::TextColored({0.84f, 0.37f, 0.0f, 1.0f}, "error in [%.1f, %.1f) m", s.triage.filter.error_range->first,
                        s.triage.filter.error_range->second);
+  }
+  if (s.live.compare && s.triage.filter.difference_range) {
+    ImGui::SameLine();
+    ImGui::TextColored({0.84f, 0.37f, 0.0f, 1.0f}, "B - A in [%.1f, %.1f) m", s.triage.filter.difference_range->first,
+                       s.triage.filter.difference_range->second);
   }
   const float bottom = 190;
   draw_table(s, std::max(120.0f, ImGui::GetContentRegionAvail().y - bottom));

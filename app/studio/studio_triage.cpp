@@ -14,6 +14,7 @@ void refresh_triage(AppState& s) {
     t.analyses[side].clear();
     t.errors[side].clear();
   }
+  t.differences.clear();
   t.side_rows[0].reserve(n);
   for (size_t i = 0; i < n; ++i) {
     const model::QaRecord& rec = s.labels ? s.labels->record(static_cast<int>(i)) : s.data.records[i];
@@ -34,21 +35,46 @@ void refresh_triage(AppState& s) {
       t.errors[side].push_back(t.side_rows[side].back().metrics.error_m);
     }
   }
+  for (size_t i = 0; i < n; ++i) t.differences.push_back(model::error_difference(t.side_rows[0][i], t.side_rows[1][i]));
   t.dirty = false;
   apply_triage_filter(s);
 }
 
 void apply_triage_filter(AppState& s) {
   auto& t = s.triage;
-  t.view = model::triage_view(t.rows(), t.filter, t.sort);
+  // Comparing: side B's rows take part in the comparison filters and the B columns.
+  const bool compare = s.live.compare && t.side_rows[1].size() == t.rows().size();
+  const std::vector<model::TriageRow>* rows_b = compare ? &t.side_rows[1] : nullptr;
+  model::TriageFilter f = t.filter;
+  if (!compare) {
+    f.comparison = model::Comparison::any;
+    f.difference_range.reset();
+  }
+  t.view = model::triage_view(t.rows(), f, t.sort, rows_b);
   for (int side = 0; side < kNumSides; ++side) t.counts[side] = model::count_failures(t.analyses[side], t.view);
-  // The histogram ignores its own bar filter so every bar stays visible and clickable.
-  model::TriageFilter no_bar = t.filter;
+  // Each histogram ignores its own bar filter so every bar stays visible and clickable.
+  model::TriageFilter no_bar = f;
   no_bar.error_range.reset();
-  const std::vector<int> hist_rows = t.error_range_active() ? model::triage_view(t.rows(), no_bar, t.sort) : t.view;
+  const std::vector<int> hist_rows = f.error_range ? model::triage_view(t.rows(), no_bar, t.sort, rows_b) : t.view;
   constexpr int kBars = 10;
   t.histogram =
       model::build_error_histogram(t.errors[0], hist_rows, model::adaptive_bin_width(t.errors[0], hist_rows, kBars), kBars);
+  t.a_right_b_wrong = t.a_wrong_b_right = 0;
+  if (compare) {
+    model::TriageFilter no_diff_bar = f;
+    no_diff_bar.difference_range.reset();
+    const std::vector<int> diff_rows =
+        f.difference_range ? model::triage_view(t.rows(), no_diff_bar, t.sort, rows_b) : t.view;
+    t.difference = model::build_difference_histogram(t.differences, diff_rows, kBars);
+    // The counts the comparison filter would show, over the rows the other filters keep.
+    model::TriageFilter no_cmp = f;
+    no_cmp.comparison = model::Comparison::any;
+    for (int i : model::triage_view(t.rows(), no_cmp, t.sort, rows_b)) {
+      const auto &a = t.rows()[size_t(i)].metrics.correct, &b = t.side_rows[1][size_t(i)].metrics.correct;
+      if (a && b && *a && !*b) ++t.a_right_b_wrong;
+      if (a && b && !*a && *b) ++t.a_wrong_b_right;
+    }
+  }
   t.view_dirty = false;
 }
 

@@ -26,7 +26,7 @@ Key text(const std::string& s) { return Key{true, 0, s}; }
 Key maybe(const std::optional<double>& v) { return v ? number(*v) : Key{}; }
 Key maybe(const std::optional<bool>& v) { return v ? number(*v ? 1 : 0) : Key{}; }
 
-Key key_of(const TriageRow& r, TriageColumn c) {
+Key key_of(const TriageRow& r, const TriageRow* b, TriageColumn c) {
   switch (c) {
     case TriageColumn::record: return number(r.record);
     case TriageColumn::id: return text(r.id);
@@ -45,6 +45,8 @@ Key key_of(const TriageRow& r, TriageColumn c) {
     case TriageColumn::class_correct: return maybe(r.metrics.class_correct);
     case TriageColumn::label: return number(static_cast<int>(r.label));
     case TriageColumn::failure: return number(static_cast<int>(r.failure.loc));
+    case TriageColumn::error_b: return b ? maybe(b->metrics.error_m) : Key{};
+    case TriageColumn::error_diff: return b ? maybe(error_difference(r, *b)) : Key{};
   }
   return Key{};
 }
@@ -59,7 +61,8 @@ int compare(const Key& a, const Key& b) {
 
 const char* triage_column_name(TriageColumn c) {
   static constexpr const char* kNames[kNumTriageColumns] = {
-      "#", "id", "task", "relations", "class", "distance (m)", "error (m)", "@0.5", "@1", "@2", "class ok", "label", "failure"};
+      "#",        "id",    "task",  "relations", "class",        "distance (m)",    "error (m)", "@0.5",
+      "@1",       "@2",    "class ok", "label",   "failure",      "error B (m)",     "B - A (m)"};
   return kNames[static_cast<int>(c)];
 }
 
@@ -90,7 +93,21 @@ std::unordered_map<std::string, const Trace*> index_traces(const std::vector<Tra
   return by_id;
 }
 
-bool row_matches(const TriageRow& row, const TriageFilter& f) {
+std::optional<double> error_difference(const TriageRow& a, const TriageRow& b) {
+  if (!a.metrics.error_m || !b.metrics.error_m) return std::nullopt;
+  return *b.metrics.error_m - *a.metrics.error_m;
+}
+
+bool row_matches(const TriageRow& row, const TriageFilter& f, const TriageRow* b) {
+  if (f.comparison != Comparison::any) {
+    if (!b || !row.metrics.correct || !b->metrics.correct) return false;
+    const bool want_a = f.comparison == Comparison::a_right_b_wrong;
+    if (*row.metrics.correct != want_a || *b->metrics.correct == want_a) return false;
+  }
+  if (f.difference_range) {
+    const auto d = b ? error_difference(row, *b) : std::nullopt;
+    if (!d || !(*d >= f.difference_range->first && *d < f.difference_range->second)) return false;
+  }
   if (f.task && row.task != *f.task) return false;
   if (f.cls && row.cls != *f.cls) return false;
   if (f.relation && std::find(row.relations.begin(), row.relations.end(), *f.relation) == row.relations.end())
@@ -117,12 +134,17 @@ bool row_matches(const TriageRow& row, const TriageFilter& f) {
   return true;
 }
 
-std::vector<int> triage_view(const std::vector<TriageRow>& rows, const TriageFilter& filter, const TriageSort& sort) {
+std::vector<int> triage_view(const std::vector<TriageRow>& rows, const TriageFilter& filter, const TriageSort& sort,
+                             const std::vector<TriageRow>* rows_b) {
+  if (rows_b && rows_b->size() != rows.size())
+    throw std::logic_error("triage_view: side B has " + std::to_string(rows_b->size()) + " rows, side A " +
+                           std::to_string(rows.size()));
+  auto b_of = [&](size_t i) { return rows_b ? &(*rows_b)[i] : nullptr; };
   std::vector<int> out;
   for (size_t i = 0; i < rows.size(); ++i)
-    if (row_matches(rows[i], filter)) out.push_back(static_cast<int>(i));
+    if (row_matches(rows[i], filter, b_of(i))) out.push_back(static_cast<int>(i));
   std::vector<Key> keys(rows.size());
-  for (int i : out) keys[i] = key_of(rows[i], sort.column);
+  for (int i : out) keys[i] = key_of(rows[i], b_of(size_t(i)), sort.column);
   std::stable_sort(out.begin(), out.end(), [&](int a, int b) {
     const Key &ka = keys[a], &kb = keys[b];
     if (ka.present != kb.present) return ka.present;

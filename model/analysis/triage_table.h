@@ -38,6 +38,10 @@ std::unordered_map<std::string, const Trace*> index_traces(const std::vector<Tra
 
 enum class Correctness { any, correct, incorrect };
 
+// Comparing two models on the same records (side A and side B): rows where one is right and the
+// other wrong ("right" is QueryMetrics::correct; rows without both answers match neither).
+enum class Comparison { any, a_right_b_wrong, a_wrong_b_right };
+
 struct TriageFilter {
   std::optional<Task> task;
   std::optional<std::string> cls;        // target class
@@ -48,11 +52,17 @@ struct TriageFilter {
   std::optional<LabelStatus> label;
   std::optional<LocFailure> failure;
   bool class_miss_only = false;
+  Comparison comparison = Comparison::any;  // needs side B's rows (triage_view's rows_b)
+  std::optional<std::pair<double, double>> difference_range;  // error B - A in [lo, hi): a bar
   std::string text;                      // every whitespace-separated word, case-insensitive, in search_text
 };
 
-enum class TriageColumn { record, id, task, relations, cls, distance, error, hit_05, hit_1, hit_2, class_correct, label, failure };
-constexpr int kNumTriageColumns = 13;
+// error_b and error_diff (error B - error A) need side B's rows; without them they are empty.
+enum class TriageColumn {
+  record, id, task, relations, cls, distance, error, hit_05, hit_1, hit_2, class_correct, label, failure,
+  error_b, error_diff
+};
+constexpr int kNumTriageColumns = 15;
 const char* triage_column_name(TriageColumn c);  // header text, e.g. "error (m)"
 
 struct TriageSort {
@@ -60,9 +70,16 @@ struct TriageSort {
   bool ascending = true;
 };
 
-bool row_matches(const TriageRow& row, const TriageFilter& filter);
+// error B - error A of one record, where both sides have an error (negative: B is closer).
+std::optional<double> error_difference(const TriageRow& a, const TriageRow& b);
+
+// `b` is the same record's row on side B, or null when nothing is compared (then the
+// comparison and difference filters match no row).
+bool row_matches(const TriageRow& row, const TriageFilter& filter, const TriageRow* b = nullptr);
 // Indices into `rows` that match, in the order of `sort`. Rows without a value in the sort
 // column (no trace, no target) go last in either direction; ties keep the record order.
-std::vector<int> triage_view(const std::vector<TriageRow>& rows, const TriageFilter& filter, const TriageSort& sort);
+// `rows_b`, when given, holds side B's row of each record (same size and order as `rows`).
+std::vector<int> triage_view(const std::vector<TriageRow>& rows, const TriageFilter& filter, const TriageSort& sort,
+                             const std::vector<TriageRow>* rows_b = nullptr);
 
 }  // namespace model

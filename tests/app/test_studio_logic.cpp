@@ -15,6 +15,8 @@
 #include "app/studio/recent_files.h"
 #include "app/studio/studio_args.h"
 #include "app/studio/studio_data.h"
+#include "app/studio/app_state.h"
+#include "app/studio/studio_actions.h"
 #include "app/studio/ui_layout.h"
 
 namespace fs = std::filesystem;
@@ -234,4 +236,54 @@ TEST(StudioData, DatarootMismatchSaysHowManyMatchAndWhereTheOthersAreFrom) {
   EXPECT_EQ(dataroot_mismatch(d),
             "1 of 3 records match this dataroot (/data/sim, 1 keyframes); the others are from split mini_train "
             "(dataset nuscenes)");
+}
+
+// Two models on the same records: the comparison filter, B's rows and the B - A histogram.
+TEST(StudioTriage, ComparingFiltersByWhichSideIsRightAndBinsTheDifference) {
+  AppState s;
+  auto record = [](const std::string& id, float x, float y) {
+    model::QaRecord r;
+    r.id = id;
+    r.sample_token = "tok";
+    r.task = model::Task::localization;
+    r.question = "Where is the closest car to the ego vehicle?";
+    r.answer = "<loc>";
+    r.target = model::QaObject{"car", {x, y}, "ann-" + id};
+    return r;
+  };
+  auto trace = [](const std::string& id, float x, float y) {
+    model::Trace t;
+    t.qa_id = id;
+    t.answer_text = "<loc>";
+    t.pred_xy = model::Vec2f{x, y};
+    return t;
+  };
+  s.data.records = {record("r0", 0, 10), record("r1", 5, 5), record("r2", -3, 0)};
+  // A: right, wrong (3 m), wrong (1 m). B: wrong (2 m), right, no answer.
+  s.sides[0].traces = traces_from({trace("r0", 0, 10.2f), trace("r1", 5, 8), trace("r2", -3, 1)}, "a");
+  s.sides[1].traces = traces_from({trace("r0", 0, 12), trace("r1", 5, 5.1f)}, "b");
+  s.live.compare = true;
+  refresh_triage(s);
+  auto& t = s.triage;
+  EXPECT_EQ(t.a_right_b_wrong, 1);
+  EXPECT_EQ(t.a_wrong_b_right, 1);
+  ASSERT_EQ(t.differences.size(), 3u);
+  EXPECT_NEAR(*t.differences[0], 1.8, 1e-4);
+  EXPECT_NEAR(*t.differences[1], -2.9, 1e-4);
+  EXPECT_FALSE(t.differences[2]);
+  EXPECT_EQ(t.difference.missing, 1);
+  t.filter.comparison = model::Comparison::a_wrong_b_right;
+  apply_triage_filter(s);
+  EXPECT_EQ(t.view, (std::vector<int>{1}));
+  EXPECT_EQ(t.a_wrong_b_right, 1) << "the counts are over the rows the other filters keep";
+  t.filter.comparison = model::Comparison::any;
+  t.sort = {model::TriageColumn::error_diff, true};
+  apply_triage_filter(s);
+  EXPECT_EQ(t.view, (std::vector<int>{1, 0, 2}));
+  // Not comparing: the comparison filter and B's columns have no effect.
+  t.filter.comparison = model::Comparison::a_right_b_wrong;
+  s.live.compare = false;
+  apply_triage_filter(s);
+  EXPECT_EQ(t.view, (std::vector<int>{0, 1, 2}));
+  EXPECT_EQ(t.a_right_b_wrong, 0);
 }

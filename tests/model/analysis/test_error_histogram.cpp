@@ -50,6 +50,38 @@ TEST(ErrorHistogram, AdaptiveWidthLeavesAtMostATenthInTheLastBar) {
   EXPECT_DOUBLE_EQ(adaptive_bin_width(e, {}, 10), 0.5);
 }
 
+// B - A: bars centred on 0, both outer bars open, the width from |difference|.
+TEST(ErrorHistogram, DifferenceBarsAreCentredOnZeroAndOpenAtBothEnds) {
+  std::vector<std::optional<double>> d = {-0.9, -0.7, -0.5, -0.3, -0.1, 0.0, 0.1, 0.2, 0.3, 0.4, 0.5,
+                                          0.6,  0.7,  0.8,  0.9,  -0.2, -0.4, -0.6, 40.0, -25.0, std::nullopt};
+  std::vector<int> rows(d.size());
+  for (size_t i = 0; i < rows.size(); ++i) rows[i] = static_cast<int>(i);
+  // 90 % of the 20 |d| are <= 0.9: with 2 closed bars per side, 0.5 m bars reach 1 m.
+  const ErrorHistogram h = build_difference_histogram(d, rows, 6);
+  EXPECT_DOUBLE_EQ(h.bin_width, 0.5);
+  EXPECT_DOUBLE_EQ(h.origin, -1.5);
+  EXPECT_TRUE(std::isinf(h.lo(0)) && h.lo(0) < 0);
+  EXPECT_DOUBLE_EQ(h.lo(1), -1.0);
+  EXPECT_DOUBLE_EQ(h.lo(3), 0.0);
+  EXPECT_TRUE(std::isinf(h.hi(5)));
+  EXPECT_EQ(h.missing, 1);
+  EXPECT_EQ(h.rows[0], (std::vector<int>{19}));  // -25: the open bottom bar
+  EXPECT_EQ(h.rows[1], (std::vector<int>{0, 1, 17}));
+  EXPECT_EQ(h.rows[2], (std::vector<int>{2, 3, 4, 15, 16}));  // [-0.5, 0)
+  EXPECT_EQ(h.rows[3], (std::vector<int>{5, 6, 7, 8, 9}));    // [0, 0.5)
+  EXPECT_EQ(h.rows[4], (std::vector<int>{10, 11, 12, 13, 14}));
+  EXPECT_EQ(h.rows[5], (std::vector<int>{18}));  // 40: the open top bar
+  // More bars, finer width; only the selected rows count.
+  const ErrorHistogram fine = build_difference_histogram(d, rows, 10);
+  EXPECT_DOUBLE_EQ(fine.bin_width, 0.25);
+  EXPECT_EQ(fine.rows[3], (std::vector<int>{2, 3, 16}));  // [-0.5, -0.25)
+  const ErrorHistogram one = build_difference_histogram(d, {18}, 6);  // only the 40 m: 50 m bars
+  EXPECT_DOUBLE_EQ(one.bin_width, 50.0);
+  EXPECT_EQ(one.counts, (std::vector<int>{0, 0, 0, 1, 0, 0}));
+  EXPECT_THROW(build_difference_histogram(d, rows, 5), std::invalid_argument);
+  EXPECT_THROW(build_difference_histogram(d, rows, 0), std::invalid_argument);
+}
+
 TEST(ErrorHistogram, RejectsBadBins) {
   EXPECT_THROW(build_error_histogram({}, {}, 0.0, 4), std::invalid_argument);
   EXPECT_THROW(build_error_histogram({}, {}, 0.5, 0), std::invalid_argument);

@@ -190,6 +190,49 @@ TEST(TriageSummary, PerTaskAccuracyOverTheView) {
   EXPECT_FALSE(only.task(Task::localization).mean_error);
 }
 
+// Side B answers the same records: record 0 worse (2.0 m against 0.2 m), record 1 right where A
+// is wrong (0.3 m, class truck), no answer for record 2, maneuver "yes" where A says "no".
+std::vector<TriageRow> side_b_rows(const Fixture& fx) {
+  std::vector<Trace> b;
+  b.push_back(prl_trace("s0/localization/0", 0.0f, 12.0f));
+  b.push_back(prl_trace("s0/single_step/0", 5.0f, 20.3f));
+  b.back().pred_class = "truck";
+  b.push_back(prl_trace("s1/maneuver/0", 0, 0));
+  b.back().pred_xy.reset();
+  b.back().answer_text = "yes";
+  auto by_id = index_traces(b);
+  std::vector<TriageRow> rows;
+  for (size_t i = 0; i < fx.records.size(); ++i) {
+    auto it = by_id.find(fx.records[i].id);
+    rows.push_back(make_triage_row(static_cast<int>(i), fx.records[i], it == by_id.end() ? nullptr : it->second,
+                                   nullptr, LabelStatus::unreviewed, ""));
+  }
+  return rows;
+}
+
+TEST(TriageTable, ComparisonFiltersAndColumnsUseSideB) {
+  Fixture fx;
+  const auto b = side_b_rows(fx);
+  EXPECT_NEAR(*error_difference(fx.rows[0], b[0]), 1.8, 1e-5);
+  EXPECT_NEAR(*error_difference(fx.rows[1], b[1]), -2.7, 1e-5);
+  EXPECT_FALSE(error_difference(fx.rows[2], b[2])) << "B has no answer";
+  TriageFilter f;
+  f.comparison = Comparison::a_right_b_wrong;
+  EXPECT_EQ(triage_view(fx.rows, f, {}, &b), (std::vector<int>{0, 4}));
+  f.comparison = Comparison::a_wrong_b_right;
+  EXPECT_EQ(triage_view(fx.rows, f, {}, &b), (std::vector<int>{1}));
+  EXPECT_TRUE(triage_view(fx.rows, f, {}).empty()) << "nothing compared: no row matches";
+  f.comparison = Comparison::any;
+  f.difference_range = {-3.0, 0.0};
+  EXPECT_EQ(triage_view(fx.rows, f, {}, &b), (std::vector<int>{1}));
+  // Sorting by B's error and by the difference; rows without the value go last.
+  EXPECT_EQ(triage_view(fx.rows, {}, {TriageColumn::error_b, true}, &b), (std::vector<int>{1, 0, 2, 3, 4}));
+  EXPECT_EQ(triage_view(fx.rows, {}, {TriageColumn::error_diff, true}, &b), (std::vector<int>{1, 0, 2, 3, 4}));
+  EXPECT_EQ(triage_view(fx.rows, {}, {TriageColumn::error_diff, false}, &b), (std::vector<int>{0, 1, 2, 3, 4}));
+  std::vector<TriageRow> short_b(b.begin(), b.begin() + 2);
+  EXPECT_THROW(triage_view(fx.rows, {}, {}, &short_b), std::logic_error);
+}
+
 TEST(TriageTable, DuplicateTraceIsAnError) {
   std::vector<Trace> t = {prl_trace("a", 0, 0), prl_trace("a", 1, 1)};
   EXPECT_THROW(index_traces(t), std::runtime_error);
