@@ -32,9 +32,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_subdirectory(model)
-if(EXISTS ${PROJECT_SOURCE_DIR}/viz/CMakeLists.txt)
-  add_subdirectory(viz)
-endif()
+add_subdirectory(viz)
 add_subdirectory(app)
 add_subdirectory(tests)
 # sl_net is compiled -fPIC because it goes into a run-time module (app/cli, sl_add_module);

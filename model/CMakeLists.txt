@@ -8,10 +8,8 @@ target_link_libraries(sl_model PUBLIC Eigen3::Eigen Threads::Threads PRIVATE nlo
 sl_warnings(sl_model)
 
 foreach(part io sim qa analysis)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()
-if(SL_WITH_TORCH AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/net/CMakeLists.txt)
+if(SL_WITH_TORCH)
   add_subdirectory(net)
 endif()

@@ -3,14 +3,6 @@
 #   spatiallidar-studio  main + the GLFW window runner + the headless (OSMesa) runner
 # One executable serves both: every GL call goes through viz's run-time table (viz/gl_api.h).
 pkg_check_modules(SL_GLFW REQUIRED IMPORTED_TARGET glfw3)
-if(NOT TARGET sl_viz OR NOT TARGET sl_viz_headless OR NOT TARGET sl_imgui_gl)
-  message(WARNING "spatiallidar-studio needs sl_viz, sl_viz_headless and sl_imgui_gl (viz/): not built")
-  return()
-endif()
-
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/annotation/CMakeLists.txt)
-  add_subdirectory(annotation)
-endif()
 
 add_library(sl_studio_core STATIC
   annotation_bridge.cpp
@@ -43,15 +35,8 @@ add_library(sl_studio_core STATIC
   ui_map.cpp)
 target_include_directories(sl_studio_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sl_studio_core
-  PUBLIC sl_model sl_viz sl_imgui_core sl_cli_args
+  PUBLIC sl_model sl_viz sl_imgui_core sl_cli_args sl_annotation
   PRIVATE nlohmann_json::nlohmann_json)
-if(TARGET sl_annotation)
-  target_link_libraries(sl_studio_core PUBLIC sl_annotation)
-  target_compile_definitions(sl_studio_core PRIVATE SL_STUDIO_HAVE_ANNOTATION)
-endif()
-if(TARGET sl_analysis)
-  target_link_libraries(sl_studio_core PUBLIC sl_analysis)
-endif()
 if(TARGET sl_net)
   target_link_libraries(sl_studio_core PUBLIC sl_net)
   target_compile_definitions(sl_studio_core PRIVATE SL_STUDIO_HAVE_NET)

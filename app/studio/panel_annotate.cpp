@@ -117,7 +117,7 @@ void draw_annotate_panel(AppState& s, const ScreenRect& r) {
   }
   ImGui::Separator();
   if (!in.message.empty()) ImGui::TextWrapped("%s", in.message.c_str());
-  ImGui::TextDisabled("journal: %s", s.labels->journaled() ? s.labels->journal_path().c_str() : "(not built: memory only)");
+  ImGui::TextDisabled("journal: %s", s.labels->journal_path().c_str());
   if (ImGui::Button("Export corrected QA")) {
     const std::string out = s.data.qa_path + ".corrected.jsonl";
     try {

@@ -139,7 +139,7 @@ bool open_qa_action(AppState& s, const std::string& path) {
       s, RecentKind::qa, path,
       [&] {
         open_qa(s.data, path);
-        s.labels = AnnotationBridge::open(path, s.data.records, &restored);
+        s.labels = AnnotationBridge::open(path, &restored);
         s.selected = -1;
         s.triage.dirty = true;
       },

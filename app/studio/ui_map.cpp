@@ -1,5 +1,7 @@
 #include "app/studio/ui_map.h"
 
+#include <algorithm>
+
 #include <imgui.h>
 #include <nlohmann/json.hpp>
 
@@ -11,7 +13,13 @@
 namespace app {
 
 void UiMap::note_last_item(const std::string& name, const std::string& text) {
-  const ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  // The part of the item that is on screen: a table row spans every column, also those
+  // scrolled out of the panel, and a click on the middle of the whole row would miss it.
+  ImVec2 a = ImGui::GetItemRectMin(), b = ImGui::GetItemRectMax();
+  const ImDrawList* dl = ImGui::GetWindowDrawList();
+  const ImVec2 ca = dl->GetClipRectMin(), cb = dl->GetClipRectMax();
+  a = {std::max(a.x, ca.x), std::max(a.y, ca.y)};
+  b = {std::max(a.x, std::min(b.x, cb.x)), std::max(a.y, std::min(b.y, cb.y))};
   note(name, {a.x, a.y, b.x - a.x, b.y - a.y}, text);
 }
 

@@ -1,8 +1,6 @@
 # tests/app: the studio. Unit tests of its UI-independent logic (CTest label "app"), the
 # headless screenshot against a golden PNG and the xdotool-driven GUI test (label "gui").
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/annotation/CMakeLists.txt)
-  add_subdirectory(annotation)
-endif()
+add_subdirectory(annotation)
 if(NOT TARGET sl_studio_core)
   return()
 endif()

@@ -1,8 +1,5 @@
 # viz tests (label "viz"): figure data, layout, trace checks, PNG I/O, and golden images
 # rendered headless through OSMesa (no display needed).
-if(NOT TARGET sl_viz_headless)
-  return()
-endif()
 add_library(sl_viz_test_fixture STATIC synthetic.cpp)
 target_link_libraries(sl_viz_test_fixture PUBLIC sl_model)
 sl_warnings(sl_viz_test_fixture)

@@ -14,9 +14,7 @@ namespace app {
 // Each rule the record breaks on its scene, in words; empty when it passes.
 using RecordChecker = std::function<std::vector<std::string>(const model::Scene&, const model::QaRecord&)>;
 
-#ifdef SL_HAVE_QA_CHECK
-// model::check_qa_record of model/qa (the same rules as shared/tools/check_qa.py).
+// model::check_qa_record of model/qa: the rules of docs/qa_rules.md.
 RecordChecker spec_qa_checker();
-#endif
 
 }  // namespace app

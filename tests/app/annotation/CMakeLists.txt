@@ -1,9 +1,5 @@
 # The annotation store: edits, undo/redo, journal replay and recovery, export, and a crash test
 # that SIGKILLs a writer process (journal_writer) mid-stream.
-if(NOT TARGET sl_annotation)
-  message(WARNING "tests/app/annotation: sl_annotation is not defined (app/studio/annotation not added): tests not built")
-  return()
-endif()
 
 add_executable(journal_writer journal_writer.cpp)
 target_link_libraries(journal_writer PRIVATE sl_annotation)

@@ -11,7 +11,6 @@ namespace {
 using model::ObjectClass;
 using testing::box;
 
-#ifdef SL_HAVE_QA_CHECK
 bool mentions(const std::vector<std::string>& errs, const std::string& text) {
   for (const auto& e : errs)
     if (e.find(text) != std::string::npos) return true;
@@ -45,9 +44,6 @@ TEST(QaRecheck, EditsAreJudgedByTheSpecQaRules) {
   s.flip_maneuver(man);
   EXPECT_EQ(s.recheck(man, scene, check), std::vector<std::string>{});
 }
-#else
-TEST(QaRecheck, EditsAreJudgedByTheSpecQaRules) { GTEST_SKIP() << "model/qa's check_qa_record is not in this tree"; }
-#endif
 
 }  // namespace
 }  // namespace app
