@@ -7,10 +7,8 @@ target_sources(sl_model PRIVATE
   prl_ceiling.cpp
   error_histogram.cpp
   triage_table.cpp
-  triage_summary.cpp
   eval_report.cpp
   report_merge.cpp
   trace_checks.cpp
-
   realism.cpp
   object_shares.cpp)

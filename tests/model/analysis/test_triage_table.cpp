@@ -1,5 +1,4 @@
 #include "model/analysis/triage_table.h"
-#include "model/analysis/triage_summary.h"
 
 #include <gtest/gtest.h>
 
@@ -156,38 +155,6 @@ TEST(TriageTable, SortByOtherColumns) {
   EXPECT_EQ(fx.view({}, {TriageColumn::relations, true}), (std::vector<int>{0, 3, 4, 1, 2}));
   for (int c = 0; c < kNumTriageColumns; ++c)
     EXPECT_EQ(fx.view({}, {static_cast<TriageColumn>(c), true}).size(), 5u) << triage_column_name(static_cast<TriageColumn>(c));
-}
-
-TEST(TriageSummary, PerTaskAccuracyOverTheView) {
-  Fixture fx;
-  TriageSummary s = summarize_triage(fx.rows, fx.view({}));
-  const TaskSummary& loc = s.task(Task::localization);
-  EXPECT_EQ(loc.rows, 2);
-  EXPECT_EQ(loc.answered, 1);
-  EXPECT_EQ(loc.hits, (std::array<int, 3>{1, 1, 1}));
-  EXPECT_DOUBLE_EQ(*loc.hit_percent(0), 100.0);
-  const TaskSummary& one = s.task(Task::single_step);
-  EXPECT_EQ(one.hits, (std::array<int, 3>{0, 0, 0}));
-  EXPECT_EQ(one.class_right, 1);
-  EXPECT_EQ(one.class_total, 1);
-  const TaskSummary& two = s.task(Task::multi_step);
-  EXPECT_EQ(two.hits, (std::array<int, 3>{0, 1, 1}));  // exactly 1.0 m is within 1 m
-  EXPECT_EQ(two.class_right, 0);
-  EXPECT_EQ(s.task(Task::maneuver).answer_right, 1);
-  EXPECT_FALSE(s.task(Task::object_identification).hit_percent(0));
-  EXPECT_EQ(s.all.rows, 5);
-  EXPECT_EQ(s.all.answered, 4);
-  EXPECT_EQ(s.all.with_error, 3);
-  EXPECT_EQ(s.all.correct, 2);
-  EXPECT_NEAR(*s.all.mean_error, (0.2 + 3.0 + 1.0) / 3, 1e-5);
-  EXPECT_NEAR(*s.all.median_error, 1.0, 1e-6);
-
-  TriageFilter f;
-  f.task = Task::multi_step;
-  TriageSummary only = summarize_triage(fx.rows, fx.view(f));
-  EXPECT_EQ(only.all.rows, 1);
-  EXPECT_EQ(only.task(Task::localization).rows, 0);
-  EXPECT_FALSE(only.task(Task::localization).mean_error);
 }
 
 // Side B answers the same records: record 0 worse (2.0 m against 0.2 m), record 1 right where A
