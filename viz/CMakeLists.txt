@@ -54,6 +54,7 @@ add_library(sl_viz STATIC
   recipe.cpp
   gl_renderer.cpp
   draw_list.cpp
+  figure_style.cpp
   realism_figure.cpp)
 target_include_directories(sl_viz PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sl_viz PUBLIC sl_model sl_gl_api PRIVATE sl_imgui_core nlohmann_json::nlohmann_json)

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "viz/figure_style.h"
 #include "viz/fonts.h"
 
 namespace viz {
@@ -17,36 +18,6 @@ namespace {
 ImU32 col(Rgba c) { return IM_COL32(c.r, c.g, c.b, c.a); }
 ImVec2 iv(Vec2 p) { return ImVec2(p[0], p[1]); }
 ImVec2 add(ImVec2 a, ImVec2 b) { return ImVec2(a.x + b.x, a.y + b.y); }
-
-constexpr Rgba kInk{25, 25, 25, 255};
-constexpr Rgba kMuted{90, 90, 90, 255};
-constexpr Rgba kGrid{0, 0, 0, 28};
-constexpr Rgba kHalo{20, 20, 20, 170};
-
-// "12.5" / "-3" / "0.042": short tick labels.
-std::string fmt_tick(float v, float step) {
-  char buf[32];
-  if (std::fabs(v) < 1e-9f) v = 0;
-  if (step >= 1 && std::fabs(v - std::round(v)) < 1e-4f)
-    std::snprintf(buf, sizeof buf, "%.0f", v);
-  else if (step >= 0.1f)
-    std::snprintf(buf, sizeof buf, "%.1f", v);
-  else if (step >= 0.01f)
-    std::snprintf(buf, sizeof buf, "%.2f", v);
-  else
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-  return buf;
-}
-
-// A "nice" step (1, 2, 2.5, 5 x 10^k) giving about `n` intervals over `span`.
-float nice_step(float span, float n) {
-  if (!(span > 0)) return 1;
-  const float raw = span / n;
-  const float p = std::pow(10.0f, std::floor(std::log10(raw)));
-  for (float m : {1.0f, 2.0f, 2.5f, 5.0f, 10.0f})
-    if (raw <= m * p) return m * p;
-  return 10 * p;
-}
 
 // Screen coordinates farther than this from the origin lie beyond any framebuffer. Geometry is
 // clipped to it before ImGui sees it: ImGui converts clip coordinates to int, and a dash or

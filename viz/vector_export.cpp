@@ -17,6 +17,7 @@
 
 #include "model/json_util.h"
 #include "viz/colormap.h"
+#include "viz/figure_style.h"
 #include "viz/fonts.h"
 #include "viz/vector_canvas.h"
 
@@ -24,35 +25,12 @@ namespace viz {
 
 namespace {
 
-constexpr Rgba kInk{25, 25, 25, 255};
-constexpr Rgba kMuted{90, 90, 90, 255};
-constexpr Rgba kGrid{0, 0, 0, 28};
-constexpr Rgba kHalo{20, 20, 20, 170};
 constexpr Rgba kWhiteBox{255, 255, 255, 215};
 constexpr float kSplatMax = 3.0f;  // points up to this size are square splats in the PNG
 
 Stroke line(Rgba c, float w, float dash = 0) { return {c, w, dash}; }
 const Stroke kNoStroke{{0, 0, 0, 0}, 0, 0};
 constexpr Rgba kNoFill{0, 0, 0, 0};
-
-std::string fmt_tick(float v, float step) {
-  char buf[32];
-  if (std::fabs(v) < 1e-9f) v = 0;
-  if (step >= 1 && std::fabs(v - std::round(v)) < 1e-4f) std::snprintf(buf, sizeof buf, "%.0f", double(v));
-  else if (step >= 0.1f) std::snprintf(buf, sizeof buf, "%.1f", double(v));
-  else if (step >= 0.01f) std::snprintf(buf, sizeof buf, "%.2f", double(v));
-  else std::snprintf(buf, sizeof buf, "%.3g", double(v));
-  return buf;
-}
-
-float nice_step(float span, float n) {
-  if (!(span > 0)) return 1;
-  const float raw = span / n;
-  const float p = std::pow(10.0f, std::floor(std::log10(raw)));
-  for (float m : {1.0f, 2.0f, 2.5f, 5.0f, 10.0f})
-    if (raw <= m * p) return m * p;
-  return 10 * p;
-}
 
 // ImGui (stb_truetype) sizes a font by ascent - descent; SVG and cairo by the em square. The
 // ratio em / (ascent - descent) from the TTF's head and hhea tables; 1 when they cannot be read.

@@ -26,6 +26,15 @@ void object_line(const char* role, const std::optional<model::QaObject>& o) {
   ImGui::Text("%-12s %s at (%.2f, %.2f)", role, o->cls.c_str(), o->xy[0], o->xy[1]);
 }
 
+// What a model answered: its name, the answer text, the class and p^; `side` is "" for A
+// alone, "B " for the comparison's second model.
+void answer_lines(const model::Trace& t, const char* side) {
+  ImGui::TextWrapped("%smodel: %s (%s)", side, t.model.c_str(), t.variant.c_str());
+  ImGui::TextWrapped("%sanswer: %s", side, t.answer_text.c_str());
+  if (t.pred_class) ImGui::Text("%spredicted class: %s", side, t.pred_class->c_str());
+  if (t.pred_xy) ImGui::Text("%sp^ = (%.2f, %.2f)", side, (*t.pred_xy)[0], (*t.pred_xy)[1]);
+}
+
 }  // namespace
 
 void draw_record_summary(AppState& s, bool with_trace) {
@@ -56,10 +65,7 @@ void draw_record_summary(AppState& s, bool with_trace) {
     ImGui::TextWrapped("No trace for this record (open a traces file or run the model in Live model).");
     return;
   }
-  ImGui::TextWrapped("model: %s (%s)", t->model.c_str(), t->variant.c_str());
-  ImGui::TextWrapped("answer: %s", t->answer_text.c_str());
-  if (t->pred_class) ImGui::Text("predicted class: %s", t->pred_class->c_str());
-  if (t->pred_xy) ImGui::Text("p^ = (%.2f, %.2f)", (*t->pred_xy)[0], (*t->pred_xy)[1]);
+  answer_lines(*t, "");
   if (t->p_coarse) ImGui::Text("p~ = (%.2f, %.2f)%s", (*t->p_coarse)[0], (*t->p_coarse)[1], t->fallback ? " (fallback)" : "");
   ImGui::Text("j* = %d of M = %zu, |N_ref| = %zu", t->j_star, t->proposals.size(), t->beta_index.size());
   if (!t->proposals.empty() && s.data.scene_token == r->sample_token) {  // zero-shot readout, as `eval` prints it
@@ -132,10 +138,7 @@ void draw_side_b_answer(AppState& s) {
     ImGui::TextWrapped("B: no trace for this record.");
     return;
   }
-  ImGui::TextWrapped("B model: %s (%s)", t->model.c_str(), t->variant.c_str());
-  ImGui::TextWrapped("B answer: %s", t->answer_text.c_str());
-  if (t->pred_class) ImGui::Text("B predicted class: %s", t->pred_class->c_str());
-  if (t->pred_xy) ImGui::Text("B p^ = (%.2f, %.2f)", (*t->pred_xy)[0], (*t->pred_xy)[1]);
+  answer_lines(*t, "B ");
   const auto& rows = s.triage.side_rows;
   for (size_t i = 0; i < rows[1].size() && i < rows[0].size(); ++i) {
     if (rows[1][i].record != s.selected) continue;

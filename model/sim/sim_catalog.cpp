@@ -21,6 +21,14 @@ struct SizeDist {
   double h, sh, h_lo, h_hi;
 };
 
+// What nuScenes would annotate the actor as (category), its lidarseg label, and the
+// reflectivity its surfaces return.
+void annotate_as(SimActor& a, const char* category, unsigned char label, double reflect) {
+  a.category = category;
+  a.label = label;
+  a.reflect = static_cast<float>(reflect);
+}
+
 void draw_size(SimActor& a, SimRng& rng, const SizeDist& d) {
   a.l = rng.normal_clamped(d.l, d.sl, d.l_lo, d.l_hi);
   a.w = rng.normal_clamped(d.w, d.sw, d.w_lo, d.w_hi);
@@ -73,9 +81,7 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
   SimActor a;
   if (kind == "car") {
     draw_size(a, rng, {4.63, 0.42, 3.6, 5.6, 1.95, 0.14, 1.62, 2.25, 1.72, 0.2, 1.38, 2.3});
-    a.category = "vehicle.car";
-    a.label = kSegCar;
-    a.reflect = static_cast<float>(rng.uniform(8, 45));
+    annotate_as(a, "vehicle.car", kSegCar, rng.uniform(8, 45));
     // Body a little narrower than the box, mirrors reaching its sides, and a cabin whose
     // shape tells a saloon, an estate / van and a pickup with its open bed apart.
     const double zb = 0.5 * a.h, hw = 0.46 * a.w;
@@ -96,9 +102,7 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
     a.parts[1].porosity = static_cast<float>(rng.uniform(0.3, 0.6));  // the cabin is mostly glass
   } else if (kind == "truck") {
     draw_size(a, rng, {6.9, 1.5, 4.8, 10.5, 2.5, 0.2, 2.0, 2.95, 2.85, 0.45, 2.0, 3.9});
-    a.category = "vehicle.truck";
-    a.label = kSegTruck;
-    a.reflect = static_cast<float>(rng.uniform(15, 50));
+    annotate_as(a, "vehicle.truck", kSegTruck, rng.uniform(15, 50));
     const double cab = 2.1;
     a.parts = {part(a.l / 2 - cab / 2, 0, cab / 2, a.w / 2 - 0.08, 0.3, 0.85 * a.h)};
     for (int k = -1; k <= 1; k += 2)  // mirrors on arms
@@ -112,15 +116,11 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
     }
   } else if (kind == "bus") {
     draw_size(a, rng, {11.1, 0.9, 9.0, 13.2, 2.95, 0.1, 2.65, 3.2, 3.45, 0.2, 3.0, 3.9});
-    a.category = "vehicle.bus.rigid";
-    a.label = kSegBusRigid;
-    a.reflect = static_cast<float>(rng.uniform(20, 55));
+    annotate_as(a, "vehicle.bus.rigid", kSegBusRigid, rng.uniform(20, 55));
     a.parts = {part(0, 0, a.l / 2, a.w / 2, 0.25, a.h)};
   } else if (kind == "trailer") {
     draw_size(a, rng, {12.3, 1.8, 7.5, 15.5, 2.9, 0.12, 2.5, 3.1, 3.85, 0.3, 2.8, 4.3});
-    a.category = "vehicle.trailer";
-    a.label = kSegTrailer;
-    a.reflect = static_cast<float>(rng.uniform(20, 60));
+    annotate_as(a, "vehicle.trailer", kSegTrailer, rng.uniform(20, 60));
     if (rng.chance(0.7)) {  // box trailer on its wheels
       a.parts = {part(0, 0, a.l / 2, a.w / 2, 1.05, a.h), part(-a.l / 2 + 1.6, 0, 1.5, a.w / 2 - 0.1, 0.0, 1.05)};
     } else {  // flatbed trailer with a container or a stack of goods on part of the deck
@@ -129,9 +129,7 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
     }
   } else if (kind == "construction") {
     draw_size(a, rng, {6.4, 1.1, 4.2, 9.0, 2.85, 0.25, 2.2, 3.4, 3.2, 0.4, 2.3, 4.0});
-    a.category = "vehicle.construction";
-    a.label = kSegConstruction;
-    a.reflect = static_cast<float>(rng.uniform(30, 70));
+    annotate_as(a, "vehicle.construction", kSegConstruction, rng.uniform(30, 70));
     a.parts = {part(0, 0, a.l / 2, a.w / 2, 0, 0.45 * a.h), part(-0.2 * a.l, 0, 0.22 * a.l, 0.42 * a.w, 0.45 * a.h, a.h),
                part(0.3 * a.l, 0, 0.18 * a.l, 0.15 * a.w, 0.45 * a.h, 0.8 * a.h)};
   } else if (kind == "pedestrian" || kind == "child" || kind == "worker") {
@@ -156,9 +154,7 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
                part(0, 0, 0.3 * hl, 0.28 * hw, 0.85 * a.h, a.h)};
   } else if (kind == "bicycle") {
     draw_size(a, rng, {1.76, 0.12, 1.45, 2.05, 0.6, 0.07, 0.45, 0.8, with_rider ? 1.7 : 1.1, 0.1, 0.95, 1.95});
-    a.category = "vehicle.bicycle";
-    a.label = kSegBicycle;
-    a.reflect = static_cast<float>(rng.uniform(10, 40));
+    annotate_as(a, "vehicle.bicycle", kSegBicycle, rng.uniform(10, 40));
     // Two wheels, the frame between them, and the rider (legs and torso) when ridden.
     const double wheel = std::min(0.36, 0.2 * a.l), top = (with_rider ? 0.6 : 0.9) * a.h;
     a.parts = {part(a.l / 2 - wheel, 0, wheel, 0.03, 0.02, 2 * wheel), part(-a.l / 2 + wheel, 0, wheel, 0.03, 0.02, 2 * wheel),
@@ -170,24 +166,18 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
     a.attribute = with_rider ? "cycle.with_rider" : "cycle.without_rider";
   } else if (kind == "motorcycle") {
     draw_size(a, rng, {2.11, 0.17, 1.7, 2.5, 0.77, 0.09, 0.6, 1.0, with_rider ? 1.55 : 1.2, 0.12, 1.0, 1.8});
-    a.category = "vehicle.motorcycle";
-    a.label = kSegMotorcycle;
-    a.reflect = static_cast<float>(rng.uniform(15, 50));
+    annotate_as(a, "vehicle.motorcycle", kSegMotorcycle, rng.uniform(15, 50));
     const double zb = with_rider ? 0.6 * a.h : 0.85 * a.h;
     a.parts = {part(0, 0, a.l / 2, 0.3 * a.w, 0.05, zb)};
     if (with_rider) a.parts.push_back(part(-0.1 * a.l, 0, 0.15 * a.l, 0.45 * a.w, zb, a.h));
     a.attribute = with_rider ? "cycle.with_rider" : "cycle.without_rider";
   } else if (kind == "barrier") {
     draw_size(a, rng, {2.2, 0.4, 1.2, 3.0, 0.5, 0.08, 0.3, 0.7, 1.0, 0.08, 0.8, 1.2});
-    a.category = "movable_object.barrier";
-    a.label = kSegBarrier;
-    a.reflect = static_cast<float>(rng.uniform(60, 120));
+    annotate_as(a, "movable_object.barrier", kSegBarrier, rng.uniform(60, 120));
     a.parts = {part(0, 0, a.l / 2, a.w / 2, 0, a.h)};
   } else if (kind == "cone") {
     draw_size(a, rng, {0.41, 0.05, 0.3, 0.55, 0.41, 0.05, 0.3, 0.55, 0.9, 0.1, 0.6, 1.1});
-    a.category = "movable_object.trafficcone";
-    a.label = kSegCone;
-    a.reflect = static_cast<float>(rng.uniform(90, 160));
+    annotate_as(a, "movable_object.trafficcone", kSegCone, rng.uniform(90, 160));
     a.parts = {part(0, 0, 0.3 * a.l, 0.3 * a.w, 0, a.h)};
   } else {
     throw std::invalid_argument("make_sim_actor: unknown kind '" + kind + "'");

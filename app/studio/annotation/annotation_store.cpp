@@ -198,23 +198,16 @@ int64_t AnnotationStore::edit_question(size_t i, const std::string& question) {
   return commit(i, EditKind::edit_question, with_question(states_.at(i), question));
 }
 
-std::optional<size_t> AnnotationStore::undo() {
-  if (undo_.empty()) return std::nullopt;
-  JournalEntry e;
-  e.op = JournalOp::undo;
-  e.of = undo_.back();
-  size_t index = edits_.at(e.of).index;
-  append_and_apply(std::move(e));
-  return index;
-}
+std::optional<size_t> AnnotationStore::undo() { return journal_step(JournalOp::undo, undo_); }
+std::optional<size_t> AnnotationStore::redo() { return journal_step(JournalOp::redo, redo_); }
 
-std::optional<size_t> AnnotationStore::redo() {
-  if (redo_.empty()) return std::nullopt;
+std::optional<size_t> AnnotationStore::journal_step(JournalOp op, const std::vector<int64_t>& stack) {
+  if (stack.empty()) return std::nullopt;
   JournalEntry e;
-  e.op = JournalOp::redo;
-  e.of = redo_.back();
-  size_t index = edits_.at(e.of).index;
-  append_and_apply(std::move(e));
+  e.op = op;
+  e.of = stack.back();
+  const size_t index = edits_.at(e.of).index;
+  append_and_apply(std::move(e));  // moves the seq from one stack to the other
   return index;
 }
 

@@ -93,6 +93,8 @@ class AnnotationStore {
   // then applies it. Live changes and replay both go through here.
   void apply(const JournalEntry& e, const std::string& where);
   void append_and_apply(JournalEntry e);
+  // Journals an undo or a redo of the edit on top of `stack` (undo_ or redo_); its record index.
+  std::optional<size_t> journal_step(JournalOp op, const std::vector<int64_t>& stack);
   void set_state(size_t i, const RecordState& s);
   std::string describe(int64_t seq) const;
 
