@@ -297,16 +297,14 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
     polyline(O, pts, pl.closed, col(pl.color), pl.line_px, pl.dashed);
   }
   for (const auto& b : p.boxes) {
-    const float ca = std::cos(b.yaw), sa = std::sin(b.yaw);
-    const float hl = b.l * 0.5f, hw = b.w * 0.5f;
-    auto corner = [&](float u, float v) { return px({b.c[0] + ca * u - sa * v, b.c[1] + sa * u + ca * v}); };
-    std::vector<ImVec2> q = {corner(hl, hw), corner(-hl, hw), corner(-hl, -hw), corner(hl, -hw)};
+    std::vector<ImVec2> q;
+    for (const Vec2& c : box_corners(b)) q.push_back(px(c));
     // Tiny boxes (pedestrians at 54 m) stay visible: at least a few pixels wide.
     if (b.fill.a > 0 && std::all_of(q.begin(), q.end(), near)) O.AddConvexPolyFilled(q.data(), 4, col(b.fill));
     if (b.halo) polyline(O, q, true, col(kHalo), b.line_px + 2, false);
     polyline(O, q, true, col(b.edge), b.line_px, b.dashed);
     if (b.heading_tick) {
-      const ImVec2 c0 = px(b.c), c1 = corner(hl, 0);
+      const ImVec2 c0 = px(b.c), c1 = px(box_front(b));
       if (b.halo) line(O, c0, c1, col(kHalo), b.line_px + 2);
       line(O, c0, c1, col(b.edge), b.line_px);
     }
@@ -314,15 +312,11 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
   // Labels after every box, so no box is drawn over another's label.
   for (const auto& b : p.boxes) {
     if (b.label.empty()) continue;
-    const float ca = std::cos(b.yaw), sa = std::sin(b.yaw), hl = b.l * 0.5f, hw = b.w * 0.5f;
-    float tx = -1e9f, ty = 1e9f;
-    for (float u : {-hl, hl})
-      for (float v : {-hw, hw}) {
-        const ImVec2 c = px({b.c[0] + ca * u - sa * v, b.c[1] + sa * u + ca * v});
-        tx = std::max(tx, c.x);
-        ty = std::min(ty, c.y);
-      }
-    text_at(O, fonts, tp.small, ImVec2(tx + 3, ty), Anchor::bottom_left, b.label, kInk, true);
+    const Vec2 at = box_label_anchor(b, [&](Vec2 w) {
+      const ImVec2 q = px(w);
+      return Vec2{q.x, q.y};
+    });
+    text_at(O, fonts, tp.small, ImVec2(at[0] + 3, at[1]), Anchor::bottom_left, b.label, kInk, true);
   }
   for (const auto& a : p.arrows) {
     arrow(O, px(a.from), px(a.to), col(a.color), a.line_px, a.head_px);

@@ -19,6 +19,17 @@ std::string fmt_tick(float v, float step) {
   return buf;
 }
 
+std::array<Vec2, 4> box_corners(const BoxGlyph& b) {
+  const float ca = std::cos(b.yaw), sa = std::sin(b.yaw), hl = b.l * 0.5f, hw = b.w * 0.5f;
+  auto corner = [&](float u, float v) { return Vec2{b.c[0] + ca * u - sa * v, b.c[1] + sa * u + ca * v}; };
+  return {corner(hl, hw), corner(-hl, hw), corner(-hl, -hw), corner(hl, -hw)};
+}
+
+Vec2 box_front(const BoxGlyph& b) {
+  const float hl = b.l * 0.5f;
+  return {b.c[0] + std::cos(b.yaw) * hl, b.c[1] + std::sin(b.yaw) * hl};
+}
+
 float nice_step(float span, float n) {
   if (!(span > 0)) return 1;
   const float raw = span / n;

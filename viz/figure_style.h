@@ -3,9 +3,12 @@
 // the tick steps and labels of metre axes, scale bars and colour bars.
 #pragma once
 
+#include <algorithm>
+#include <array>
 #include <string>
 
 #include "viz/colormap.h"
+#include "viz/figure.h"
 
 namespace viz {
 
@@ -18,5 +21,21 @@ constexpr Rgba kHalo{20, 20, 20, 170};    // outline of markers drawn over point
 float nice_step(float span, float n);
 // "12.5" / "-3" / "0.042": a short tick label for `v` on an axis of step `step`.
 std::string fmt_tick(float v, float step);
+
+// A box's footprint corners in metres, front-left first, then counter-clockwise; and the middle
+// of its front edge (where the heading tick ends).
+std::array<Vec2, 4> box_corners(const BoxGlyph& b);
+Vec2 box_front(const BoxGlyph& b);
+// Where a box's label goes: the top-right corner of the footprint's bounding rectangle in
+// pixels, given the panel's metre-to-pixel map.
+template <class ToPx>
+Vec2 box_label_anchor(const BoxGlyph& b, ToPx&& to_px) {
+  Vec2 at{-1e9f, 1e9f};
+  for (const Vec2& c : box_corners(b)) {
+    const Vec2 q = to_px(c);
+    at = {std::max(at[0], q[0]), std::min(at[1], q[1])};
+  }
+  return at;
+}
 
 }  // namespace viz

@@ -220,29 +220,21 @@ class Painter {
       c_.path(pts, pl.closed, kNoFill, line(pl.color, pl.line_px, pl.dashed ? std::max(4.0f, pl.line_px * 3) : 0));
     }
     for (const auto& b : p.boxes) {
-      const float ca = std::cos(b.yaw), sa = std::sin(b.yaw), hl = b.l * 0.5f, hw = b.w * 0.5f;
-      auto corner = [&](float u, float v) { return L.to_px({b.c[0] + ca * u - sa * v, b.c[1] + sa * u + ca * v}); };
-      const std::vector<Vec2> q = {corner(hl, hw), corner(-hl, hw), corner(-hl, -hw), corner(hl, -hw)};
+      std::vector<Vec2> q;
+      for (const Vec2& c : box_corners(b)) q.push_back(L.to_px(c));
       if (b.fill.a > 0) c_.path(q, true, b.fill, kNoStroke);
       if (b.halo) c_.path(q, true, kNoFill, line(kHalo, b.line_px + 2));
       c_.path(q, true, kNoFill, line(b.edge, b.line_px, b.dashed ? std::max(4.0f, b.line_px * 3) : 0));
       if (b.heading_tick) {
-        const Vec2 c0 = L.to_px(b.c), c1 = corner(hl, 0);
+        const Vec2 c0 = L.to_px(b.c), c1 = L.to_px(box_front(b));
         if (b.halo) c_.path({c0, c1}, false, kNoFill, line(kHalo, b.line_px + 2));
         c_.path({c0, c1}, false, kNoFill, line(b.edge, b.line_px));
       }
     }
     for (const auto& b : p.boxes) {
       if (b.label.empty()) continue;
-      const float ca = std::cos(b.yaw), sa = std::sin(b.yaw), hl = b.l * 0.5f, hw = b.w * 0.5f;
-      float tx = -1e9f, ty = 1e9f;
-      for (float u : {-hl, hl})
-        for (float v : {-hw, hw}) {
-          const Vec2 c = L.to_px({b.c[0] + ca * u - sa * v, b.c[1] + sa * u + ca * v});
-          tx = std::max(tx, c[0]);
-          ty = std::min(ty, c[1]);
-        }
-      text_at(tp.small, {tx + 3, ty}, Anchor::bottom_left, b.label, kInk, true);
+      const Vec2 at = box_label_anchor(b, [&](Vec2 w) { return L.to_px(w); });
+      text_at(tp.small, {at[0] + 3, at[1]}, Anchor::bottom_left, b.label, kInk, true);
     }
     for (const auto& a : p.arrows) {
       const Vec2 f = L.to_px(a.from), e = L.to_px(a.to);
