@@ -2,6 +2,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 namespace app {
@@ -79,6 +80,15 @@ double Args::get_double(const std::string& flag, double fallback) const {
 void Args::reject_unknown(const std::set<std::string>& known) const {
   for (const auto& [k, v] : values_)
     if (!known.count(k)) throw UsageError("unknown option --" + k);
+}
+
+bool Args::answered_help() const {
+  if (help_) std::printf("%s", usage_.c_str());
+  return help_;
+}
+
+void Args::reject_positional() const {
+  if (!positional_.empty()) throw UsageError("unexpected argument '" + positional_[0] + "'");
 }
 
 }  // namespace app

@@ -22,6 +22,8 @@ class Args {
 
   bool help() const { return help_; }
   const std::string& usage() const { return usage_; }
+  // --help was given: prints the usage on stdout and returns true (the command then exits 0).
+  bool answered_help() const;
 
   bool has(const std::string& flag) const;  // flag without "--"
   std::string get(const std::string& flag, const std::string& fallback) const;
@@ -33,6 +35,8 @@ class Args {
 
   // Throws UsageError naming the first flag that was given but is not in `known`.
   void reject_unknown(const std::set<std::string>& known) const;
+  // Throws UsageError naming the first positional argument, for commands that take none.
+  void reject_positional() const;
 
  private:
   std::string usage_;

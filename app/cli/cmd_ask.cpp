@@ -15,7 +15,7 @@ int cmd_ask(int argc, char** argv) {
          "         [--format nuscenes|kitti]\n"
          "Answers one question (e.g. \"What is in front of the car at (3.25, -10.50)?\") with the\n"
          "shipped model by default; words outside the vocabulary are named, not guessed.\n");
-  if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
+  if (a.answered_help()) return 0;
   a.reject_unknown({"checkpoint", "dataroot", "sample", "version", "format"});
   if (a.positional().size() != 1) throw UsageError("expected exactly one question (quote it)");
   const std::string question = a.positional()[0];

@@ -30,7 +30,7 @@ int cmd_check_traces(int argc, char** argv) {
          "coordinates lie inside their scan. Prints each problem as file:line: field: expected, and\n"
          "exits 1 when there is one. --expand writes the file's records self-contained (no scan\n"
          "blocks) to OUT when there is no problem.\n");
-  if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
+  if (a.answered_help()) return 0;
   a.reject_unknown({"traces", "qa", "dataroot", "format", "version", "expand"});
   const std::string path = a.required("traces");
   if (auto out = a.maybe("expand")) model::check_outputs({*out}, {path, a.get("qa", "")});

@@ -50,7 +50,7 @@ int cmd_eval(int argc, char** argv) {
          "--shard i/n (0-based) evaluates the i-th contiguous block of the scans; `merge-reports`\n"
          "combines the n shard reports into the unsharded tables.\n",
          {"quiet"});
-  if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
+  if (a.answered_help()) return 0;
   a.reject_unknown({"dataroot", "qa", "out", "checkpoint", "split", "traces", "limit", "threads", "md", "version",
                     "format", "quiet", "shard"});
   const std::string split = a.get("split", "val");

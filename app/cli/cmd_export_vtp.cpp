@@ -33,12 +33,9 @@ const char* kUsage =
 
 int cmd_export_vtp(int argc, char** argv) {
   Args args(argc, argv, kUsage);
-  if (args.help()) {
-    std::printf("%s", kUsage);
-    return 0;
-  }
+  if (args.answered_help()) return 0;
   args.reject_unknown({"dataroot", "format", "version", "sample", "traces", "id", "out"});
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  args.reject_positional();
   if (args.has("traces") != args.has("id")) throw UsageError("--traces and --id go together");
   const std::string out = args.required("out");
 #ifndef SL_HAVE_VTK

@@ -41,12 +41,9 @@ bool eligible(const model::Box& b) {
 
 int cmd_info(int argc, char** argv) {
   Args args(argc, argv, kUsage, {"no-points"});
-  if (args.help()) {
-    std::printf("%s", kUsage);
-    return 0;
-  }
+  if (args.answered_help()) return 0;
   args.reject_unknown({"dataroot", "format", "version", "no-points"});
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  args.reject_positional();
   model::LoadOptions opt;
   opt.dataroot = args.required("dataroot");
   try {

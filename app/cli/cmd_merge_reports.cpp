@@ -20,7 +20,7 @@ int cmd_merge_reports(int argc, char** argv) {
          "unsharded run: the same counts, accuracies, failure taxonomy, PRL ceiling, mean errors and\n"
          "medians. Latency and memory are listed per shard. Refuses shards of different runs, a shard\n"
          "given twice and a missing shard.\n");
-  if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
+  if (a.answered_help()) return 0;
   a.reject_unknown({"out", "md"});
   const std::string out = a.required("out");
   const std::string md_path = a.get("md", "");

@@ -18,7 +18,7 @@ int cmd_pretrain_encoder(int argc, char** argv) {
          "Trains the PTv3-style encoder and its segmentation head on the keyframes' per-point labels\n"
          "(lidarseg); the result initialises `spatiallidar train --encoder`.\n",
          {"tiny", "quiet"});
-  if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
+  if (a.answered_help()) return 0;
   a.reject_unknown({"dataroot", "out", "config", "tiny", "split", "epochs", "lr", "max-steps", "time-budget",
                     "threads", "log", "version", "quiet"});
   model::NetConfig cfg = model::load_config(a.has("tiny") ? "tiny" : a.get("config", "default"));

@@ -63,14 +63,11 @@ std::string stats_json_path(const std::string& md) {
 
 int cmd_qa(int argc, char** argv) {
   Args args(argc, argv, kUsage, {"no-balance", "all-items"});
-  if (args.help()) {
-    std::printf("%s", kUsage);
-    return 0;
-  }
+  if (args.answered_help()) return 0;
   args.reject_unknown({"dataroot", "version", "format", "out", "seed", "jobs", "shard", "stats", "localization",
                        "object-identification", "object-identification-prob", "single-step", "multi-step",
                        "maneuver", "no-balance", "all-items"});
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  args.reject_positional();
 
   model::LoadOptions load;
   load.dataroot = args.required("dataroot");

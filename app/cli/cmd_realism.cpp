@@ -60,12 +60,9 @@ std::vector<model::KeyframeRealism> measure_all(const std::string& root, const s
 
 int cmd_realism(int argc, char** argv) {
   Args args(argc, argv, kUsage);
-  if (args.help()) {
-    std::printf("%s", kUsage);
-    return 0;
-  }
+  if (args.answered_help()) return 0;
   args.reject_unknown({"sim", "real", "out", "figure", "max-sim", "sim-format", "real-format"});
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  args.reject_positional();
   const std::string sim_root = args.required("sim"), real_root = args.required("real");
   const long max_sim = args.get_int("max-sim", 0);
   if (max_sim < 0) throw UsageError("--max-sim must be a non-negative integer");

@@ -400,13 +400,10 @@ void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz
 
 int cmd_render(int argc, char** argv) {
   Args args(argc, argv, kUsage);
-  if (args.help()) {
-    std::printf("%s", kUsage);
-    return 0;
-  }
+  if (args.answered_help()) return 0;
   args.reject_unknown({"dataroot", "format", "version", "sample", "qa", "id", "traces", "checkpoint", "figure", "out",
                        "size", "ids", "recipe", "jobs", "coloring", "extent", "title", "shard"});
-  if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional()[0] + "'");
+  args.reject_positional();
   if (args.has("traces") && args.has("checkpoint")) throw UsageError("give --traces or --checkpoint, not both");
   if (args.has("ids") && (args.has("id") || args.has("sample")))
     throw UsageError("--ids renders a batch; do not combine it with --id or --sample");

@@ -19,7 +19,7 @@ int cmd_score(int argc, char** argv) {
          "exact match, the failure taxonomy and the PRL ceiling, the same tables `eval` prints. With\n"
          "--dataroot the taxonomy takes the target boxes (as eval does); without, the 2 m rule around the\n"
          "target centre. Latency comes from the traces' timing_ms. --split (default all) picks records.\n");
-  if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
+  if (a.answered_help()) return 0;
   a.reject_unknown({"traces", "qa", "out", "md", "split", "dataroot", "format", "version"});
   model::ScoreOptions opt;
   opt.split = a.get("split", "all");

@@ -29,7 +29,7 @@ int cmd_serve(int argc, char** argv) {
          "Answers backend-protocol requests (docs/backend.md: hello, encode, answer) read as JSON lines\n"
          "from stdin, one reply line each on stdout, until stdin closes. A sample is found by its\n"
          "lidar_path under --dataroot, or comes with its points inline.\n");
-  if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
+  if (a.answered_help()) return 0;
   a.reject_unknown({"checkpoint", "dataroot", "format", "version"});
   auto session = model::InferenceSession::load(a.get("checkpoint", model::default_checkpoint_path()));
   std::string dataroot;

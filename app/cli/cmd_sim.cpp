@@ -33,10 +33,7 @@ const char* kUsage =
 
 int cmd_sim(int argc, char** argv) {
   Args args(argc, argv, kUsage, {"force", "quiet"});
-  if (args.help()) {
-    std::printf("%s", kUsage);
-    return 0;
-  }
+  if (args.answered_help()) return 0;
   args.reject_unknown({"out", "scenes", "frames", "seed", "val-fraction", "force", "quiet"});
   model::SimOptions o;
   o.out_dir = args.required("out");

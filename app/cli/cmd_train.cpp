@@ -40,7 +40,7 @@ int cmd_train(int argc, char** argv) {
          "start fresh.\n"
          "SIGINT / SIGTERM finish the current step, save the checkpoint and exit with status 130.\n",
          {"tiny", "quiet", "allow-other-build"});
-  if (a.help()) { std::printf("%s", a.usage().c_str()); return 0; }
+  if (a.answered_help()) return 0;
   a.reject_unknown({"dataroot", "qa", "out", "variant", "config", "tiny", "encoder", "resume", "split", "epochs",
                     "max-steps", "time-budget", "threads", "save-every", "log", "seed", "version", "format", "quiet",
                     "log-every", "export", "allow-other-build", "augment", "init"});
