@@ -35,6 +35,16 @@ void answer_lines(const model::Trace& t, const char* side) {
   if (t.pred_xy) ImGui::Text("%sp^ = (%.2f, %.2f)", side, (*t.pred_xy)[0], (*t.pred_xy)[1]);
 }
 
+// A side's trace for the selected record below a separator, with its answer lines; null (and
+// `none` said) when the side has no trace for it.
+const model::Trace* side_answer(const AppState& s, int side, const char* none) {
+  ImGui::Separator();
+  const model::Trace* t = side_trace(s, side);
+  if (!t) ImGui::TextWrapped("%s", none);
+  else answer_lines(*t, side == 0 ? "" : "B ");
+  return t;
+}
+
 }  // namespace
 
 void draw_record_summary(AppState& s, bool with_trace) {
@@ -59,13 +69,8 @@ void draw_record_summary(AppState& s, bool with_trace) {
     if (!note.empty()) ImGui::TextWrapped("note: %s", note.c_str());
   }
   if (!with_trace) return;
-  ImGui::Separator();
-  const model::Trace* t = side_trace(s, 0);
-  if (!t) {
-    ImGui::TextWrapped("No trace for this record (open a traces file or run the model in Live model).");
-    return;
-  }
-  answer_lines(*t, "");
+  const model::Trace* t = side_answer(s, 0, "No trace for this record (open a traces file or run the model in Live model).");
+  if (!t) return;
   if (t->p_coarse) ImGui::Text("p~ = (%.2f, %.2f)%s", (*t->p_coarse)[0], (*t->p_coarse)[1], t->fallback ? " (fallback)" : "");
   ImGui::Text("j* = %d of M = %zu, |N_ref| = %zu", t->j_star, t->proposals.size(), t->beta_index.size());
   if (!t->proposals.empty() && s.data.scene_token == r->sample_token) {  // zero-shot readout, as `eval` prints it
@@ -132,13 +137,7 @@ void draw_record_summary(AppState& s, bool with_trace) {
 void draw_side_b_answer(AppState& s) {
   const model::QaRecord* r = selected_record(s);
   if (!r || !s.live.compare) return;
-  ImGui::Separator();
-  const model::Trace* t = side_trace(s, 1);
-  if (!t) {
-    ImGui::TextWrapped("B: no trace for this record.");
-    return;
-  }
-  answer_lines(*t, "B ");
+  if (!side_answer(s, 1, "B: no trace for this record.")) return;
   const auto& rows = s.triage.side_rows;
   for (size_t i = 0; i < rows[1].size() && i < rows[0].size(); ++i) {
     if (rows[1][i].record != s.selected) continue;
