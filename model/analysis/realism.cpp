@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
@@ -80,14 +81,16 @@ const std::vector<double>& realism_distance_edges() {
 }
 
 std::vector<bool> realism_ground_mask(const std::vector<LidarPoint>& points) {
-  auto key = [](const LidarPoint& p) {
-    const int64_t i = static_cast<int64_t>(std::floor(p.x / kRealismGroundCell));
-    const int64_t j = static_cast<int64_t>(std::floor(p.y / kRealismGroundCell));
-    return (i << 32) ^ (j & 0xFFFFFFFF);
+  // The cell's (i, j) packed into one key; far or non-finite coordinates share the edge cells
+  // (a float-to-integer cast out of range is undefined).
+  auto cell = [](float v) {
+    const double c = std::floor(double(v) / kRealismGroundCell);
+    return static_cast<uint32_t>(static_cast<int32_t>(c >= -2e9 && c <= 2e9 ? c : (c > 0 ? 2e9 : -2e9)));
   };
-  std::unordered_map<int64_t, std::vector<double>> cells;
+  auto key = [&](const LidarPoint& p) { return (uint64_t(cell(p.x)) << 32) | uint64_t(cell(p.y)); };
+  std::unordered_map<uint64_t, std::vector<double>> cells;
   for (const LidarPoint& p : points) cells[key(p)].push_back(p.z);
-  std::unordered_map<int64_t, double> level;
+  std::unordered_map<uint64_t, double> level;
   for (auto& [k, zs] : cells) level[k] = quantile(std::move(zs), 0.05) + kRealismGroundLift;
   std::vector<bool> ground(points.size());
   for (size_t i = 0; i < points.size(); ++i) ground[i] = points[i].z <= level[key(points[i])];
