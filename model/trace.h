@@ -31,6 +31,7 @@ struct PrlParams {
   float r_agg = 0;  // m, radius of N(j) and N_ref
   float r_nms = 0;  // m, NMS radius between seeds
   int M = 0;        // maximum number of proposals
+  float seed_min_fg = 0;  // foreground seed gate (docs/model.md); 0 = seeds from every token
 };
 
 // One retrieval hop of a multi-hop answer (reference, intermediate, then target).

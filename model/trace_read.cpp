@@ -232,6 +232,8 @@ void read_prl(const json& j, Checker& ck, std::optional<PrlParams>& out) {
   if (const json* v = ck.find(*p, "prl", "r_agg", true)) ck.real(*v, "prl.r_agg", 1e-6, 1e3, prl.r_agg);
   if (const json* v = ck.find(*p, "prl", "r_nms", true)) ck.real(*v, "prl.r_nms", 0, 1e3, prl.r_nms);
   if (const json* v = ck.find(*p, "prl", "M", true)) ck.integer(*v, "prl.M", 0, kMaxCount, prl.M);
+  if (const json* v = ck.find(*p, "prl", "seed_min_fg", false))
+    ck.real(*v, "prl.seed_min_fg", 0, 0.9999, prl.seed_min_fg);
   out = prl;
 }
 

@@ -41,18 +41,20 @@ int cmd_eval(int argc, char** argv) {
   Args a(argc, argv,
          "usage: spatiallidar eval --dataroot D --qa qa.jsonl --out report.json [--checkpoint ckpt]\n"
          "         [--split val|train|all] [--traces traces.jsonl] [--limit N] [--threads N] [--md table.md]\n"
-         "         [--version V] [--format nuscenes|kitti] [--shard i/n]\n"
+         "         [--version V] [--format nuscenes|kitti] [--shard i/n] [--seed-min-fg P]\n"
          "The checkpoint defaults to the shipped model (assets/model/spatiallidar_lm.ckpt). Prints\n"
          "accuracy within 0.5/1/2 m (localization, single-step, multi-step), exact match (object\n"
          "identification, class of single/multi-step answers, maneuver), mean per-query latency at\n"
          "batch 1 and peak memory; --traces writes a trace per query (docs/traces.md: one scan block\n"
          "per scan, then its question records).\n"
          "--shard i/n (0-based) evaluates the i-th contiguous block of the scans; `merge-reports`\n"
-         "combines the n shard reports into the unsharded tables.\n",
+         "combines the n shard reports into the unsharded tables.\n"
+         "--seed-min-fg P overrides the checkpoint's foreground seed gate (docs/model.md): NMS seeds\n"
+         "only from point tokens with a foreground probability >= P; 0 = the paper's seeds.\n",
          {"quiet"});
   if (a.answered_help()) return 0;
   a.reject_unknown({"dataroot", "qa", "out", "checkpoint", "split", "traces", "limit", "threads", "md", "version",
-                    "format", "quiet", "shard"});
+                    "format", "quiet", "shard", "seed-min-fg"});
   const std::string split = a.get("split", "val");
   if (split != "val" && split != "train" && split != "all") throw UsageError("--split must be val, train or all");
   const std::string ckpt = a.get("checkpoint", model::default_checkpoint_path());
@@ -69,6 +71,11 @@ int cmd_eval(int argc, char** argv) {
   auto records = model::read_qa_jsonl(qa_path);
   check_split_has_records(records, split, qa_path);
   auto session = model::InferenceSession::load(ckpt);
+  if (a.has("seed-min-fg")) {
+    const double p = a.get_double("seed-min-fg", 0);
+    if (!(p >= 0 && p < 1)) throw UsageError("--seed-min-fg must be a probability in [0, 1)");
+    session.set_seed_min_fg(static_cast<float>(p));
+  }
   const model::LoadOptions lo = dataset_options(a);
   auto ds = model::load_dataset(lo);
   std::vector<std::string> inputs = model::dataset_inputs(ds);

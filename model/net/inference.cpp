@@ -77,6 +77,15 @@ void InferenceSession::encode(const Scene& scene) {
   m.num_points = scene.points.size();
 }
 
+void InferenceSession::set_seed_min_fg(float p) {
+  if (!(p >= 0.0f && p < 1.0f))
+    throw std::invalid_argument("seed_min_fg: expected a foreground probability in [0, 1), got " + std::to_string(p));
+  impl_->cfg.seed_min_fg = p;
+  impl_->model->cfg.seed_min_fg = p;
+  if (impl_->model->prl) impl_->model->prl->cfg.seed_min_fg = p;
+  impl_->has_scene = false;  // the proposals of the encoded scan were made with the old gate
+}
+
 bool InferenceSession::has_scene() const { return impl_->has_scene; }
 const std::string& InferenceSession::encoded_sample_token() const { return impl_->sample_token; }
 
@@ -91,7 +100,7 @@ Trace InferenceSession::answer(const std::string& question, const std::string& q
   tr.variant = variant_name(m.cfg.variant);
   tr.encoder_ms = m.encoder_ms;
   tr.sample_token = m.sample_token;
-  if (variant_uses_prl(m.cfg.variant)) tr.prl = PrlParams{m.cfg.r_agg, m.cfg.r_nms, m.cfg.M};
+  if (variant_uses_prl(m.cfg.variant)) tr.prl = PrlParams{m.cfg.r_agg, m.cfg.r_nms, m.cfg.M, m.cfg.seed_min_fg};
   const auto t_lm = std::chrono::steady_clock::now();
   // Greedy decoding. Every <loc> is read out by PRL from its hidden state; the hop variants
   // feed each readout's proposal back into the next input and ground the reference (and the

@@ -39,6 +39,11 @@ class InferenceSession {
   // of the last encode() that did real work.
   Trace answer(const std::string& question, const std::string& qa_id = "");
 
+  // Overrides the checkpoint's foreground seed gate (NetConfig::seed_min_fg; 0 = the paper's
+  // seeds), e.g. to measure the gate on a model trained without it. Throws std::invalid_argument
+  // outside [0, 1); the next encode() recomputes the proposals.
+  void set_seed_min_fg(float p);
+
   const NetConfig& config() const;
   const Tokenizer& tokenizer() const;
   Variant variant() const;

@@ -142,7 +142,9 @@ TEST(Builders, HopsAreMarkedInRoleColoursAndJoinedToTheAnswer) {
   EXPECT_EQ(count(canvas, "hop 1", nullptr), 1);
   EXPECT_TRUE(joined(canvas));
   for (const auto& m : canvas.markers)
-    if (m.label == "hop 1") EXPECT_EQ(m.fill.b, viz::role_color("reference").b);
+    if (m.label == "hop 1") {
+      EXPECT_EQ(m.fill.b, viz::role_color("reference").b);
+    }
   opt.layers.hops = false;
   EXPECT_EQ(count(viz::build_qa_figure(fx.scene, &fx.qa, &t, opt).panels.at(0), "hop 1", nullptr), 0);
   EXPECT_EQ(count(viz::build_qa_figure(fx.scene, &fx.qa, &fx.trace, viz::FigureOptions{}).panels.at(0), "hop 1", nullptr), 0);

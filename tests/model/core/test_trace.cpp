@@ -118,6 +118,23 @@ TEST(Trace, RoundTrip) {
   EXPECT_TRUE(back == t);
 }
 
+// The seed gate is written only when it is on; a record without it reads the paper's rule.
+TEST(Trace, SeedGateRoundTripsAndIsAbsentWhenOff) {
+  auto t = small_trace();
+  t.prl = model::PrlParams{2.5f, 2.0f, 96, 0.7f};
+  const std::string line = model::trace_to_json_line(t);
+  EXPECT_NE(line.find("\"seed_min_fg\":0.7"), std::string::npos) << line;
+  auto back = model::trace_from_json_line(line, "mem");
+  ASSERT_TRUE(back.prl);
+  EXPECT_FLOAT_EQ(back.prl->seed_min_fg, 0.7f);
+  EXPECT_TRUE(back == t);
+  t.prl->seed_min_fg = 0;
+  EXPECT_EQ(model::trace_to_json_line(t).find("seed_min_fg"), std::string::npos);
+  std::string bad = line;
+  bad.replace(bad.find("0.7"), 3, "1.5");
+  EXPECT_THROW(model::trace_from_json_line(bad, "mem"), std::exception);
+}
+
 TEST(Trace, InconsistentRecordsAreRefused) {
   auto t = small_trace();
   t.token_a.pop_back();

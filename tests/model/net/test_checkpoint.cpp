@@ -118,6 +118,18 @@ TEST(Inference, EncodesOnceAnswersManyAndNamesUnknownWords) {
   EXPECT_EQ(t1.model, "sl_net_test_" + std::to_string(::getpid()) + "_inf.ckpt");
   EXPECT_FALSE(t1.token_c.empty());
   EXPECT_EQ(t1.token_a.size(), t1.token_c.size());
+  ASSERT_TRUE(t1.prl);
+  EXPECT_EQ(t1.prl->seed_min_fg, 0.0f) << "the tiny config keeps the paper's seeds";
+  // Overriding the seed gate drops the encoded scan (its proposals used the old gate), and the
+  // next answers say which gate made them.
+  EXPECT_THROW(session.set_seed_min_fg(1.0f), std::invalid_argument);
+  EXPECT_THROW(session.set_seed_min_fg(-0.1f), std::invalid_argument);
+  session.set_seed_min_fg(0.5f);
+  EXPECT_FALSE(session.has_scene());
+  session.encode(set.scenes[0]);
+  const auto gated = session.answer("Where is the closest car to the ego vehicle?", "q3");
+  ASSERT_TRUE(gated.prl);
+  EXPECT_EQ(gated.prl->seed_min_fg, 0.5f);
   try {
     session.answer("Where is the nearest tram?");
     FAIL();

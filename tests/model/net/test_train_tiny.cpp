@@ -43,7 +43,9 @@ TEST(TrainTiny, LossFallsAndTrainAccuracyBeatsChance) {
   const auto& L = sum.loss_per_step;
   ASSERT_GE(L.size(), 40u);
   const double first = mean(L, 0, 20), last = mean(L, L.size() - 20, L.size());
-  if (!kSanitized) EXPECT_LT(last, 0.6 * first) << "loss " << first << " -> " << last;
+  if (!kSanitized) {
+    EXPECT_LT(last, 0.6 * first) << "loss " << first << " -> " << last;
+  }
 
   // Accuracy on the scenes it trained on: in the CI budget the tiny model learns the classes
   // (chance: 1 of 3) but does not yet generalise to held-out scenes (docs/model.md).
@@ -58,7 +60,9 @@ TEST(TrainTiny, LossFallsAndTrainAccuracyBeatsChance) {
   ASSERT_GT(oi.n, 100);
   ASSERT_GT(loc.n, 50);
   const double oi_acc = static_cast<double>(oi.class_correct) / oi.n;
-  if (!kSanitized) EXPECT_GT(oi_acc, 0.5) << "object identification accuracy " << oi_acc << " (chance 0.33)";
+  if (!kSanitized) {
+    EXPECT_GT(oi_acc, 0.5) << "object identification accuracy " << oi_acc << " (chance 0.33)";
+  }
   EXPECT_EQ(loc.no_coordinate, 0) << "every localization answer carries a <loc> coordinate";
   auto traces = model::read_traces_jsonl(eo.traces_path);
   EXPECT_EQ(traces.size(), static_cast<size_t>(rep.queries));
