@@ -16,7 +16,7 @@ echo "== the whole CTest suite under ASan + UBSan (without the studio: its GUI t
 SAN=build-asan
 cmake -S . -B "$SAN" -G Ninja -DCMAKE_BUILD_TYPE=Debug -DSL_SANITIZE=ON -DSL_WITH_GUI=OFF >/dev/null
 ninja -C "$SAN" -j 2
-ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$PWD/tests/sanitizers/lsan.supp":use_tls=0 \
+ASAN_OPTIONS=detect_leaks=1 LSAN_OPTIONS=suppressions="$PWD/tests/sanitizers/lsan.supp" \
   UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1 \
   ctest --test-dir "$SAN" --output-on-failure -j 2 --timeout 900
 

@@ -51,7 +51,9 @@ if [[ $HAVE_NET == 1 ]]; then
   # render --checkpoint computes the trace through the module.
   "$BIN" qa --dataroot "$dir/sim" --out "$dir/qa.jsonl" >/dev/null 2>&1 || fail "qa failed"
   id=$(python3 -c 'import json,sys; print(json.loads(open(sys.argv[1]).readline())["id"])' "$dir/qa.jsonl")
-  "$BIN" render --dataroot "$dir/sim" --qa "$dir/qa.jsonl" --id "$id" --checkpoint default --figure scores \
+  # Under the sanitizers: LeakSanitizer without TLS roots for this process (tests/sanitizers/lsan.supp).
+  LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}use_tls=0" \
+    "$BIN" render --dataroot "$dir/sim" --qa "$dir/qa.jsonl" --id "$id" --checkpoint default --figure scores \
     --size 256 --out "$dir/scores.png" || fail "render --checkpoint exited $?"
   [[ -s $dir/scores.png ]] || fail "render --checkpoint wrote no PNG"
 fi
