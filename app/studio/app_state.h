@@ -47,6 +47,7 @@ struct Layers {
 };
 constexpr int kNumLayerToggles = 7;
 const char* layer_name(int index);       // "points", "boxes", ...
+const char* layer_help(int index);       // what the layer draws, in a sentence (its tooltip)
 bool& layer_flag(Layers& l, int index);  // index 0..6
 
 // One BEV canvas (two in the comparison view, sharing one view): its viz::Panel, rebuilt

@@ -71,10 +71,13 @@ void draw_toolbar(AppState& s, const ScreenRect& r) {
     std::snprintf(label, sizeof label, "%d %s", i + 1, layer_name(i));
     ImGui::Checkbox(label, &layer_flag(s.layers, i));
     s.ui_map.note_last_item("layer" + std::to_string(i + 1), layer_name(i));
+    s.ui_map.tooltip_for_last_item(layer_help(i));
   }
   ImGui::SameLine();
   ImGui::Checkbox("hops", &s.layers.hops);
   s.ui_map.note_last_item("layer_hops", "hops");
+  s.ui_map.tooltip_for_last_item("Where each hop's <loc> readout landed (the reference, then the intermediate) in the "
+                                 "hop variants.");
   ImGui::SameLine(0, 16);
   ImGui::TextUnformatted("8 colour");
   ImGui::SameLine();

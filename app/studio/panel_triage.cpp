@@ -243,6 +243,12 @@ void draw_taxonomy(AppState& s) {
                                      model::LocFailure::refinement_miss, model::LocFailure::no_prediction,
                                      model::LocFailure::none};
   const char* names[] = {"proposal miss", "retrieval miss", "refinement miss", "no p^", "ok"};
+  const char* help[] = {
+      "No proposal centre lies on the target (its box + 0.5 m): the seeds missed it. Click to filter.",
+      "A proposal lies on the target, but alpha's argmax j* is another one. Click to filter.",
+      "j* lies on the target, but beta's p^ lands more than 0.5 m from its centre. Click to filter.",
+      "PRL ran but the answer holds no coordinate. Click to filter.",
+      "p^ within 0.5 m of the target centre. Click to filter."};
   for (int k = 0; k < 5; ++k) {
     if (k) ImGui::SameLine();
     char label[64];
@@ -253,6 +259,8 @@ void draw_taxonomy(AppState& s) {
       s.triage.filter.failure = active ? std::nullopt : std::optional<model::LocFailure>(kinds[k]);
       s.triage.view_dirty = true;
     }
+    s.ui_map.note_last_item("failure_chip" + std::to_string(k), names[k]);
+    s.ui_map.tooltip_for_last_item(help[k]);
     if (active) ImGui::PopStyleColor();
   }
   char label[64];
@@ -263,6 +271,8 @@ void draw_taxonomy(AppState& s) {
     s.triage.filter.class_miss_only = !active;
     s.triage.view_dirty = true;
   }
+  s.ui_map.note_last_item("failure_chip_class", "class miss");
+  s.ui_map.tooltip_for_last_item("The answer's class word is not the target's class. Click to filter.");
   if (active) ImGui::PopStyleColor();
   for (int side = 1; side < kNumSides && s.live.compare; ++side) {
     const auto& b = s.triage.counts[side];

@@ -13,7 +13,19 @@ namespace app {
 namespace {
 constexpr const char* kLayerNames[kNumLayerToggles] = {"points", "boxes", "proposals", "N_ref",
                                                        "arrows", "pred/truth", "rings"};
+constexpr const char* kLayerHelp[kNumLayerToggles] = {
+    "The scan's points, coloured as the colour menu (key 8) says.",
+    "The annotated boxes: the question's target, reference and intermediate in their roles' colours, the "
+    "others by class.",
+    "PRL's proposals: each centre p_j sized and coloured by its attention alpha_j, joined to its seed o_j.",
+    "N_ref: the point tokens within r_agg of the retrieved proposal's centre p_j*, coloured by beta_i.",
+    "The question's relations, one arrow from the object each step names to the next.",
+    "The truth (a plus) and the model's p^ (a star), with the coarse p~ (a diamond).",
+    "Circles of 0.5, 1 and 2 m around the truth: the three hit radii of the metrics.",
+};
 }  // namespace
+
+const char* layer_help(int index) { return index >= 0 && index < kNumLayerToggles ? kLayerHelp[index] : ""; }
 
 const char* layer_name(int index) { return index >= 0 && index < kNumLayerToggles ? kLayerNames[index] : "?"; }
 

@@ -23,6 +23,12 @@ void UiMap::note_last_item(const std::string& name, const std::string& text) {
   note(name, {a.x, a.y, b.x - a.x, b.y - a.y}, text);
 }
 
+void UiMap::tooltip_for_last_item(const char* text) {
+  if (!ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled)) return;
+  ImGui::SetTooltip("%s", text);
+  note_last_item("tooltip", text);
+}
+
 void UiMap::note(const std::string& name, const ScreenRect& r, const std::string& text) {
   items.push_back({name, r, text});
 }

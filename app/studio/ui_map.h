@@ -22,6 +22,9 @@ struct UiMap {
   // Records ImGui's last item under `name`.
   void note_last_item(const std::string& name, const std::string& text = "");
   void note(const std::string& name, const ScreenRect& r, const std::string& text = "");
+  // Shows `text` as the tooltip of ImGui's last item while the mouse is over it, and records
+  // it under "tooltip" (the scripted GUI tests read which one is shown).
+  void tooltip_for_last_item(const char* text);
 };
 
 // {"items": {"row0": {"x":..,"y":..,"w":..,"h":..,"text":".."}, ...}} via a temporary file + rename.

@@ -119,6 +119,21 @@ def main():
         img = shot("3_points_on.png")
         check(img.count(crect, viridis_dark, step=2) > points_before * 0.5, "number key 1 shows the scan again")
 
+        # 2b. Tooltips: hovering a layer toggle or a failure chip says what it is.
+        def hover(name):
+            it = ui_items(ui)[name]
+            x, y = int(it["x"] + min(it["w"] / 2, 30)), int(it["y"] + it["h"] / 2)
+            subprocess.run(["xdotool", "mousemove", "--sync", str(x), str(y)], env=env, check=True)
+            time.sleep(1.5)  # ImGui shows a tooltip after the mouse rests a moment
+            subprocess.run(["xdotool", "mousemove_relative", "--sync", "1", "0"], env=env, check=True)
+            settle()
+            return ui_items(ui).get("tooltip", {}).get("text", "")
+
+        tip = hover("layer3")
+        check("alpha_j" in tip, "hovering '3 proposals' shows what the layer draws: %r" % tip)
+        tip = hover("failure_chip1")
+        check("argmax j*" in tip, "hovering the retrieval-miss chip explains it: %r" % tip)
+
         # 3. Mark it verified, undo, redo.
         click("verified")
         jpath = fx["qa"] + ".journal"
