@@ -129,6 +129,7 @@ struct AnnotateInputs {
   std::string loaded_for;  // record id the buffers were filled from
   std::vector<std::string> rule_violations;
   std::string message;
+  std::string export_path;  // where Export writes; "" = <qa file>.corrected.jsonl
 };
 
 struct FileInputs {

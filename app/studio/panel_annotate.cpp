@@ -118,8 +118,17 @@ void draw_annotate_panel(AppState& s, const ScreenRect& r) {
   ImGui::Separator();
   if (!in.message.empty()) ImGui::TextWrapped("%s", in.message.c_str());
   ImGui::TextDisabled("journal: %s", s.labels->journal_path().c_str());
+  // The export goes where the user says; the source QA file is never the target (the output
+  // helper refuses an output that is one of the command's inputs).
+  if (in.export_path.empty()) in.export_path = s.data.qa_path + ".corrected.jsonl";
+  ImGui::PushItemWidth(-ImGui::CalcTextSize("Export corrected QA").x - 3 * ImGui::GetStyle().FramePadding.x -
+                       ImGui::GetStyle().ItemSpacing.x);
+  ImGui::InputText("##export_path", &in.export_path);
+  s.ui_map.note_last_item("export_path", in.export_path);
+  ImGui::PopItemWidth();
+  ImGui::SameLine();
   if (ImGui::Button("Export corrected QA")) {
-    const std::string out = s.data.qa_path + ".corrected.jsonl";
+    const std::string out = in.export_path;
     try {
       s.labels->export_qa(out);
       s.status = "exported " + out;
@@ -127,6 +136,7 @@ void draw_annotate_panel(AppState& s, const ScreenRect& r) {
       s.status = e.what();
     }
   }
+  s.ui_map.note_last_item("export", s.status);
   ImGui::End();
 }
 

@@ -140,6 +140,7 @@ bool open_qa_action(AppState& s, const std::string& path) {
       [&] {
         open_qa(s.data, path);
         s.labels = AnnotationBridge::open(path, &restored);
+        s.annotate.export_path.clear();  // the default follows the new file
         s.selected = -1;
         s.triage.dirty = true;
       },

@@ -173,6 +173,17 @@ def main():
         key("ctrl+z")
         check(journal(jpath)[-1].get("op") == "undo", "and Ctrl+Z undoes the correction")
 
+        # 4c. Export to a path the user types.
+        out_path = os.path.join(tmp, "exported by hand.jsonl")
+        click("export_path")
+        key("ctrl+a")
+        subprocess.run(["xdotool", "type", "--delay", "20", out_path], env=env, check=True)
+        settle()
+        check(ui_items(ui)["export_path"]["text"] == out_path, "the export path field holds the typed path")
+        click("export")
+        check(os.path.exists(out_path) and sum(1 for _ in open(out_path)) > 0,
+              "Export corrected QA writes the typed path (%s)" % ui_items(ui)["export"]["text"])
+
         # 5. SIGKILL in the middle of annotating; reopening restores every journaled change.
         click("row4")
         killed_id = ui_items(ui)["row4"]["text"]
