@@ -133,7 +133,9 @@ TEST(BevPanel, HopsToggleDrawsWhereEachHopLanded) {
   EXPECT_EQ(hop_markers(build_bev_panel(in, off)), 0);
   EXPECT_NE(bev_panel_key(in, on), bev_panel_key(in, off));
   for (const auto& m : p.markers)
-    if (m.label == "hop 1") EXPECT_EQ(m.xy, t.proposals[0].p);
+    if (m.label == "hop 1") {
+      EXPECT_EQ(m.xy, t.proposals[0].p);
+    }
 }
 
 TEST(BevPanel, RoleBoxesFallBackToTheBoxAtTheObjectsCentre) {
