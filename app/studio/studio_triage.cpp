@@ -66,11 +66,13 @@ void apply_triage_filter(AppState& s) {
     const std::vector<int> diff_rows =
         f.difference_range ? model::triage_view(t.rows(), no_diff_bar, t.sort, rows_b) : t.view;
     t.difference = model::build_difference_histogram(t.differences, diff_rows, kBars);
-    // The counts the comparison filter would show, over the rows the other filters keep.
+    // The counts the comparison filter would show, over the rows the other filters keep (a
+    // count needs no sorted view: row_matches per row).
     model::TriageFilter no_cmp = f;
     no_cmp.comparison = model::Comparison::any;
-    for (int i : model::triage_view(t.rows(), no_cmp, t.sort, rows_b)) {
-      const auto &a = t.rows()[size_t(i)].metrics.correct, &b = t.side_rows[1][size_t(i)].metrics.correct;
+    for (size_t i = 0; i < t.rows().size(); ++i) {
+      if (!model::row_matches(t.rows()[i], no_cmp, &t.side_rows[1][i])) continue;
+      const auto &a = t.rows()[i].metrics.correct, &b = t.side_rows[1][i].metrics.correct;
       if (a && b && *a && !*b) ++t.a_right_b_wrong;
       if (a && b && !*a && *b) ++t.a_wrong_b_right;
     }
