@@ -12,8 +12,11 @@ function(sl_add_test)
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
   target_compile_definitions(${T_NAME} PRIVATE SL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   sl_warnings(${T_NAME})
+  # A cache folder in the build tree: tests never read or write the user's (model/user_cache.h).
   gtest_discover_tests(${T_NAME} DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "${T_LABELS}" ENVIRONMENT "SL_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    PROPERTIES LABELS "${T_LABELS}"
+               ENVIRONMENT "SL_SOURCE_DIR=${PROJECT_SOURCE_DIR}"
+               ENVIRONMENT_MODIFICATION "XDG_CACHE_HOME=set:${CMAKE_BINARY_DIR}/test_cache")
 endfunction()
 
 # Heavy dependencies (libtorch, PCL, VTK) live in run-time modules that a program dlopens

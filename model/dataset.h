@@ -42,6 +42,13 @@ const char* format_name(DataFormat f);
 // Dataset::problems and skips them.
 Dataset load_dataset(const LoadOptions& options);
 
+// As load_dataset, but a nuScenes dataroot loaded without problems is kept as a binary entry in
+// `cache_dir` (model/user_cache.h), stamped with its folders and every file in
+// dataset_inputs(); while each stamp matches, the entry is read instead of the tables. Other
+// formats, and cache_dir "", load as load_dataset does. *from_cache says which happened.
+Dataset load_dataset_cached(const LoadOptions& options, const std::string& cache_dir, bool* from_cache = nullptr);
+// The entry load_dataset_cached uses for `options` (tests; a user who wants it gone).
+std::string dataset_cache_entry(const LoadOptions& options, const std::string& cache_dir);
 // Every file a command that loaded `ds` reads (tables, scans, labels, calibration, box
 // sidecars), for model::check_outputs: no output may replace one of them.
 std::vector<std::string> dataset_inputs(const Dataset& ds);

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <functional>
 #include <optional>
 #include <set>
 #include <string>
@@ -96,6 +98,23 @@ std::vector<Trace> read_traces_jsonl(const std::string& path);
 std::vector<Trace> read_traces_text(const std::string& text, const std::string& path);
 // One self-contained record (version 1, or 2 without a scan reference). Throws naming `where`.
 Trace trace_from_json_line(const std::string& line, const std::string& where);
+
+// Where one record sits in its file: the byte offset and length of its line (without the
+// newline) and its 1-based line number. length 0: no such line.
+struct TraceLineRef {
+  uint64_t offset = 0;
+  uint64_t length = 0;
+  int line = 0;
+};
+// Reads a trace file one line at a time and calls on_trace(trace, question line, scan block
+// line) for each question record (the block ref has length 0 for a self-contained record).
+// Memory holds the scan blocks and one record, whatever the file's size. Checks every record as
+// check_traces_file does and throws std::runtime_error with the first problem's message.
+void for_each_trace_in_file(const std::string& path,
+                            const std::function<void(Trace&&, const TraceLineRef&, const TraceLineRef&)>& on_trace);
+// The trace of one question record, from its line and its scan block's line alone. Throws
+// std::runtime_error naming the file and line when they no longer hold what was indexed.
+Trace read_trace_at(const std::string& path, const TraceLineRef& question, const TraceLineRef& block);
 
 // --- writing (model/trace.cpp): version 2, floats as the shortest float32 round trip ---
 std::string trace_to_json_line(const Trace& t);  // self-contained record, no newline

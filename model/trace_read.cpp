@@ -5,6 +5,8 @@
 #include <cfloat>
 #include <cmath>
 #include <cstring>
+#include <fstream>
+#include <functional>
 #include <optional>
 #include <map>
 #include <set>
@@ -12,6 +14,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "model/input_file.h"
 #include "model/json_util.h"
 #include "model/trace.h"
 
@@ -223,6 +226,7 @@ struct ScanBlock {
   Trace data;
   int line = 0;
   bool valid = true;
+  TraceLineRef where;  // its line in the file (for for_each_trace_in_file)
 };
 
 void read_prl(const json& j, Checker& ck, std::optional<PrlParams>& out) {
@@ -369,7 +373,8 @@ void read_timing(const json& j, Checker& ck, Trace& t) {
     if (const json* v = ck.find(*tm, "timing_ms", key, false)) ck.real(*v, sub("timing_ms", key), 0, 1e9, *dst);
 }
 
-Trace read_question(const json& j, Checker& ck, int version, const std::map<std::string, ScanBlock>& blocks) {
+Trace read_question(const json& j, Checker& ck, int version, const std::map<std::string, ScanBlock>& blocks,
+                    const ScanBlock** used_block) {
   Trace t;
   ck.string(j, "", "qa_id", true, t.qa_id);
   ck.string(j, "", "model", true, t.model);
@@ -394,6 +399,7 @@ Trace read_question(const json& j, Checker& ck, int version, const std::map<std:
       return t;
     } else {
       const Trace& b = it->second.data;
+      *used_block = &it->second;
       t.token_c = b.token_c;
       t.token_a = b.token_a;
       t.sample_token = b.sample_token;
@@ -432,8 +438,10 @@ Trace read_question(const json& j, Checker& ck, int version, const std::map<std:
 struct FileReader {
   std::map<std::string, ScanBlock> blocks;
   TraceReadResult res;
+  const ScanBlock* last_block = nullptr;  // the block the last question record referred to
 
-  void line(const std::string& text, const std::string& where, int lineno) {
+  void line(const std::string& text, const std::string& where, int lineno, const TraceLineRef& ref = {}) {
+    last_block = nullptr;
     Checker ck(where, res.problems);
     json j;
     try {
@@ -472,6 +480,7 @@ struct FileReader {
     if (kind == "scan") {
       ScanBlock b;
       b.line = lineno;
+      b.where = ref;
       std::string id;
       ck.string(j, "", "id", true, id);
       read_scan_block(j, ck, b, version);
@@ -483,7 +492,7 @@ struct FileReader {
       }
       return;
     }
-    Trace t = read_question(j, ck, version, blocks);
+    Trace t = read_question(j, ck, version, blocks, &last_block);
     if (!ck.ok()) return;
     res.traces.push_back(std::move(t));
     res.lines.push_back(lineno);
@@ -536,6 +545,51 @@ Trace trace_from_json_line(const std::string& line, const std::string& where) {
   fr.line(line, where, 1);
   if (!fr.res.problems.empty()) throw_first(fr.res);
   if (fr.res.traces.empty()) throw std::runtime_error(where + ": record: a question record, got a scan block");
+  return std::move(fr.res.traces.front());
+}
+
+void for_each_trace_in_file(const std::string& path,
+                            const std::function<void(Trace&&, const TraceLineRef&, const TraceLineRef&)>& on_trace) {
+  if (const std::string p = input_problem(path); !p.empty()) throw std::runtime_error(p);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
+  FileReader fr;
+  std::string text;
+  uint64_t offset = 0;
+  int lineno = 0;
+  while (std::getline(in, text)) {
+    ++lineno;
+    const TraceLineRef ref{offset, text.size(), lineno};
+    offset += text.size() + 1;
+    if (text.find_first_not_of(" \t\r") == std::string::npos) continue;
+    fr.line(text, path + ":" + std::to_string(lineno), lineno, ref);
+    if (!fr.res.problems.empty()) throw_first(fr.res);
+    if (fr.res.traces.empty()) continue;  // a scan block
+    on_trace(std::move(fr.res.traces.back()), ref, fr.last_block ? fr.last_block->where : TraceLineRef{});
+    fr.res.traces.clear();
+    fr.res.lines.clear();
+  }
+  if (in.bad()) throw std::runtime_error(path + ": read error");
+}
+
+Trace read_trace_at(const std::string& path, const TraceLineRef& question, const TraceLineRef& block) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
+  auto read_line = [&](const TraceLineRef& ref) {
+    std::string text(ref.length, '\0');
+    in.seekg(static_cast<std::streamoff>(ref.offset));
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    if (!in || text.find('\n') != std::string::npos)
+      throw std::runtime_error(path + ":" + std::to_string(ref.line) + ": record: the line indexed at byte " +
+                               std::to_string(ref.offset) + " (the file changed since it was indexed)");
+    return text;
+  };
+  FileReader fr;
+  if (block.length) fr.line(read_line(block), path + ":" + std::to_string(block.line), block.line, block);
+  fr.line(read_line(question), path + ":" + std::to_string(question.line), question.line, question);
+  if (!fr.res.problems.empty()) throw_first(fr.res);
+  if (fr.res.traces.empty())
+    throw std::runtime_error(path + ":" + std::to_string(question.line) + ": record: a question record, got a scan block");
   return std::move(fr.res.traces.front());
 }
 

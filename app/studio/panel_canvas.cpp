@@ -38,7 +38,7 @@ viz::ScalarRange score_range_for(const AppState& s, const model::Trace* t) {
     // Shared: one range over every trace of the open files (and the live answer).
     viz::ScalarRange r = s.sides[0].traces.a_range;
     for (int side = 1; side < kNumSides; ++side) {
-      if (s.sides[side].traces.traces.empty()) continue;
+      if (s.sides[side].traces.empty()) continue;
       r.lo = std::min(r.lo, s.sides[side].traces.a_range.lo);
       r.hi = std::max(r.hi, s.sides[side].traces.a_range.hi);
     }

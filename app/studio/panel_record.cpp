@@ -37,11 +37,21 @@ void answer_lines(const model::Trace& t, const char* side) {
 
 // A side's trace for the selected record below a separator, with its answer lines; null (and
 // `none` said) when the side has no trace for it.
-const model::Trace* side_answer(const AppState& s, int side, const char* none) {
+const model::Trace* side_answer(AppState& s, int side, const char* none) {
   ImGui::Separator();
   const model::Trace* t = side_trace(s, side);
-  if (!t) ImGui::TextWrapped("%s", none);
-  else answer_lines(*t, side == 0 ? "" : "B ");
+  const model::QaRecord* r = selected_record(s);
+  const std::string error = r ? s.sides[side].traces.load_error(r->id) : "";
+  if (!error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(0.8f, 0.2f, 0.0f, 1.0f));
+    ImGui::TextWrapped("%s", error.c_str());  // the trace file changed or broke after it was opened
+    ImGui::PopStyleColor();
+    s.ui_map.note_last_item(side == 0 ? "trace_error" : "trace_error_b", error);
+  } else if (!t) {
+    ImGui::TextWrapped("%s", none);
+  } else {
+    answer_lines(*t, side == 0 ? "" : "B ");
+  }
   return t;
 }
 

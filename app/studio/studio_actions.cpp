@@ -8,6 +8,7 @@
 #include <exception>
 
 #include "app/studio/annotation_bridge.h"
+#include "model/user_cache.h"
 #include "viz/figure_builders.h"
 
 namespace app {
@@ -37,6 +38,7 @@ void init_state(AppState& s, const StudioArgs& args) {
   s.layout = args.layout;
   if (const auto c = viz::point_coloring_from_name(args.colour)) s.layers.colour = *c;
   s.data.aggregated_sweeps = std::max(1, args.bench_sweeps);
+  s.data.cache_dir = args.no_cache ? "" : model::user_cache_dir();
   if (!args.layers.empty()) {
     auto named = [&](const char* key) { return ("," + args.layers + ",").find("," + std::string(key) + ",") != std::string::npos; };
     for (int i = 0; i < kNumLayerToggles; ++i) layer_flag(s.layers, i) = named(kLayerKeys[i]);
@@ -130,7 +132,8 @@ bool open_dataroot_action(AppState& s, const std::string& path) {
         s.triage.dirty = true;
         s.fit_requested = true;
       },
-      [&] { return "opened " + path + ": " + std::to_string(s.data.dataset->keyframes.size()) + " keyframes"; });
+      [&] { return "opened " + path + ": " + std::to_string(s.data.dataset->keyframes.size()) + " keyframes" +
+                                 (s.data.dataset_from_cache ? " (tables from the cache)" : ""); });
 }
 
 bool open_qa_action(AppState& s, const std::string& path) {
@@ -155,11 +158,12 @@ bool open_traces_action(AppState& s, int side, const std::string& path) {
   return open_file(
       s, RecentKind::traces, path,
       [&] {
-        open_traces(s.sides[side].traces, path);
+        open_traces(s.sides[side].traces, path, s.data.cache_dir);
         if (side > 0) s.live.compare = true;
         s.triage.dirty = true;
       },
-      [&] { return "opened " + path + ": " + std::to_string(s.sides[side].traces.traces.size()) + " traces"; });
+      [&] { return "opened " + path + ": " + std::to_string(s.sides[side].traces.size()) + " traces" +
+                                 (s.sides[side].traces.from_cache() ? " (summaries from the cache)" : ""); });
 }
 
 bool open_checkpoint_action(AppState& s, int side, const std::string& path) {

@@ -17,8 +17,10 @@ constexpr const char* kUsage =
     "                           [--colour height|intensity|a_i|beta]\n"
     "                           [--screenshot out.png] [--bench-frames N] [--bench-sweeps K]\n"
     "                           [--layers L1,L2,...] [--live] [--ask QUESTION]\n"
-    "                           [--redraw auto|full|offscreen|preserved]\n"
+    "                           [--redraw auto|full|offscreen|preserved] [--no-cache]\n"
     "  Desktop debugger and annotation tool for SpatialLiDAR-QA.\n"
+    "  --no-cache      neither read nor write the parsed tables and trace summaries kept in\n"
+    "                  $XDG_CACHE_HOME/spatiallidar (else ~/.cache/spatiallidar)\n"
     "  --screenshot    render the whole UI once through OSMesa (no display needed) and exit\n"
     "  --bench-frames  draw N frames with every layer on and print the median frame time\n"
     "  --bench-sweeps  aggregate K copies of the scan for the benchmark (default 1)\n"
@@ -68,7 +70,7 @@ Layout layout_from_name(const std::string& name) {
 
 StudioArgs parse_studio_args(int argc, char** argv) {
   // app::Args skips argv[0] like a subcommand's argv; hand it the program name too.
-  Args args(argc - 1, argv + 1, kUsage, {"live"});
+  Args args(argc - 1, argv + 1, kUsage, {"live", "no-cache"});
   StudioArgs s;
   s.usage = kUsage;
   s.help = args.help();
@@ -120,6 +122,7 @@ StudioArgs parse_studio_args(int argc, char** argv) {
     }
   }
   s.live = args.has("live");
+  s.no_cache = args.has("no-cache");
   s.ask = args.get("ask", "");
   if (args.has("ask") && s.ask.empty()) throw UsageError("--ask: expected a question");
   s.redraw = args.get("redraw", "auto");

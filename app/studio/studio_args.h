@@ -37,6 +37,7 @@ struct StudioArgs {
   bool live = false;      // run checkpoint A (and B) on the selected record at start-up
   std::string ask;        // non-empty: ask checkpoint A (and B) this question at start-up
   std::string redraw = "auto";  // auto | full | offscreen | preserved (see ui_composer.h)
+  bool no_cache = false;   // --no-cache: parse every file, write nothing to the cache folder
   bool help = false;
   std::string usage;
 };

@@ -5,6 +5,8 @@
 #include <map>
 #include <stdexcept>
 
+#include <sys/stat.h>
+
 #include "viz/bev_layers.h"
 
 namespace app {
@@ -13,10 +15,12 @@ void open_dataroot(StudioData& d, const std::string& dataroot, const std::string
   model::LoadOptions opt;
   opt.dataroot = dataroot;
   opt.version = version;
-  model::Dataset ds = model::load_dataset(opt);
+  bool cached = false;
+  model::Dataset ds = model::load_dataset_cached(opt, d.cache_dir, &cached);
   d.keyframe_by_token.clear();
   for (size_t i = 0; i < ds.keyframes.size(); ++i) d.keyframe_by_token[ds.keyframes[i].sample_token] = i;
   d.dataset = std::move(ds);
+  d.dataset_from_cache = cached;
   d.dataroot = dataroot;
   d.version = version;
   d.scene = model::Scene{};
@@ -42,11 +46,11 @@ void open_qa(StudioData& d, const std::string& path) {
 TraceSet traces_from(std::vector<model::Trace> traces, const std::string& label) {
   TraceSet set;
   set.path = label;
-  set.traces = std::move(traces);
+  set.traces_ = std::move(traces);
   bool any = false;
-  for (size_t i = 0; i < set.traces.size(); ++i) {
-    set.by_qa_id[set.traces[i].qa_id] = i;
-    for (float a : set.traces[i].token_a) {
+  for (size_t i = 0; i < set.traces_.size(); ++i) {
+    set.by_qa_id_[set.traces_[i].qa_id] = i;
+    for (float a : set.traces_[i].token_a) {
       set.a_range.lo = any ? std::min(set.a_range.lo, a) : a;
       set.a_range.hi = any ? std::max(set.a_range.hi, a) : a;
       any = true;
@@ -56,7 +60,55 @@ TraceSet traces_from(std::vector<model::Trace> traces, const std::string& label)
   return set;
 }
 
-void open_traces(TraceSet& set, const std::string& path) { set = traces_from(model::read_traces_jsonl(path), path); }
+void open_traces(TraceSet& set, const std::string& path, const std::string& cache_dir) {
+  struct stat st{};
+  if (::stat(path.c_str(), &st) != 0 || !S_ISREG(st.st_mode)) {
+    set = traces_from(model::read_traces_jsonl(path), path);
+    return;
+  }
+  auto index = std::make_shared<model::TraceIndex>(model::TraceIndex::open(path, cache_dir));
+  TraceSet fresh;
+  fresh.path = path;
+  for (size_t i = 0; i < index->size(); ++i) fresh.by_qa_id_[index->summary(i).qa_id] = i;
+  if (const auto& r = index->a_range()) fresh.a_range = {r->first, r->second};
+  if (fresh.a_range.hi <= fresh.a_range.lo) fresh.a_range.hi = fresh.a_range.lo + 1e-3f;
+  fresh.index_ = std::move(index);
+  set = std::move(fresh);
+}
+
+const model::Trace* TraceSet::summary(const std::string& qa_id) const {
+  auto it = by_qa_id_.find(qa_id);
+  if (it == by_qa_id_.end()) return nullptr;
+  return index_ ? &index_->summary(it->second) : &traces_[it->second];
+}
+
+const model::Trace* TraceSet::find(const std::string& qa_id) const {
+  auto it = by_qa_id_.find(qa_id);
+  if (it == by_qa_id_.end()) return nullptr;
+  if (!index_) return &traces_[it->second];
+  const size_t i = it->second;
+  for (auto l = loaded_.begin(); l != loaded_.end(); ++l)
+    if (l->first == i) {
+      loaded_.splice(loaded_.begin(), loaded_, l);  // nodes stay put: pointers handed out stay valid
+      return &loaded_.front().second;
+    }
+  if (failed_.count(i)) return nullptr;
+  try {
+    loaded_.emplace_front(i, index_->load(i));
+  } catch (const std::exception& e) {
+    failed_[i] = e.what();
+    return nullptr;
+  }
+  if (loaded_.size() > kLoaded) loaded_.pop_back();
+  return &loaded_.front().second;
+}
+
+std::string TraceSet::load_error(const std::string& qa_id) const {
+  auto it = by_qa_id_.find(qa_id);
+  if (it == by_qa_id_.end()) return "";
+  auto f = failed_.find(it->second);
+  return f == failed_.end() ? "" : f->second;
+}
 
 std::string dataroot_mismatch(const StudioData& d) {
   if (!d.dataset || d.records.empty()) return "";

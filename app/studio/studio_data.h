@@ -2,6 +2,7 @@
 // comparison side, app_state.h), and the scan of the selected keyframe (loaded on demand, one at a time).
 #pragma once
 
+#include <list>
 #include <memory>
 #include <optional>
 #include <string>
@@ -12,24 +13,46 @@
 #include "model/dataset.h"
 #include "model/qa_record.h"
 #include "model/trace.h"
+#include "model/trace_index.h"
 
 namespace app {
 
-struct TraceSet {
-  std::string path;  // "" when none is open
-  std::vector<model::Trace> traces;
-  std::unordered_map<std::string, size_t> by_qa_id;
+// One side's traces. Opened from a file, it holds each trace's summary (model::TraceIndex: no
+// per-token arrays) for the triage table and reads a complete trace from the file when a record
+// is drawn, keeping the last few; made from traces in memory (a live run, a test), it holds them.
+class TraceSet {
+ public:
+  std::string path;                // "" when none is open
   viz::ScalarRange a_range{0, 1};  // a_i over every trace of the file (the shared colour scale)
-  const model::Trace* find(const std::string& qa_id) const {
-    auto it = by_qa_id.find(qa_id);
-    return it == by_qa_id.end() ? nullptr : &traces[it->second];
-  }
+
+  size_t size() const { return by_qa_id_.size(); }
+  bool empty() const { return by_qa_id_.empty(); }
+  // Metrics and failure analysis need only this (file-backed: token_c, token_a, beta empty).
+  const model::Trace* summary(const std::string& qa_id) const;
+  // The complete trace, read on demand; null when there is none or it cannot be read (then
+  // load_error(qa_id) says why, and it is not retried).
+  const model::Trace* find(const std::string& qa_id) const;
+  std::string load_error(const std::string& qa_id) const;
+  bool from_cache() const { return index_ && index_->from_cache(); }
+
+  friend TraceSet traces_from(std::vector<model::Trace> traces, const std::string& label);
+  friend void open_traces(TraceSet& set, const std::string& path, const std::string& cache_dir);
+
+ private:
+  static constexpr size_t kLoaded = 8;  // complete traces kept (both sides draw one each per frame)
+  std::vector<model::Trace> traces_;    // complete, when made in memory
+  std::shared_ptr<const model::TraceIndex> index_;  // file-backed: summaries and line offsets
+  std::unordered_map<std::string, size_t> by_qa_id_;
+  mutable std::list<std::pair<size_t, model::Trace>> loaded_;  // most recently drawn first
+  mutable std::unordered_map<size_t, std::string> failed_;
 };
 
 struct StudioData {
+  std::string cache_dir;  // the user's cache folder (model/user_cache.h); "" = --no-cache
   std::string dataroot, version;
   std::optional<model::Dataset> dataset;
   std::unordered_map<std::string, size_t> keyframe_by_token;
+  bool dataset_from_cache = false;  // the tables came from the cache folder's entry
 
   std::string qa_path;
   std::vector<model::QaRecord> records;  // as read from the file (the source is never modified)
@@ -48,7 +71,9 @@ struct StudioData {
 // the previous contents stay when it throws.
 void open_dataroot(StudioData& d, const std::string& dataroot, const std::string& version = "");
 void open_qa(StudioData& d, const std::string& path);
-void open_traces(TraceSet& set, const std::string& path);
+// A regular file is indexed (its summaries cached in `cache_dir`, "" = no cache); anything else
+// (a FIFO) is read whole.
+void open_traces(TraceSet& set, const std::string& path, const std::string& cache_dir);
 TraceSet traces_from(std::vector<model::Trace> traces, const std::string& label);
 
 // "" when a dataroot and a QA file are open and every record's keyframe is in the dataroot;

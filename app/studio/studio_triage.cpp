@@ -29,7 +29,7 @@ void refresh_triage(AppState& s) {
     const std::string note = s.labels ? s.labels->note(static_cast<int>(i)) : std::string();
     for (int side = 0; side < kNumSides; ++side) {
       const Side& sd = s.sides[side];
-      const model::Trace* trace = sd.live && sd.live_for == rec.id ? &*sd.live : sd.traces.find(rec.id);
+      const model::Trace* trace = sd.live && sd.live_for == rec.id ? &*sd.live : sd.traces.summary(rec.id);
       t.side_rows[side].push_back(model::make_triage_row(static_cast<int>(i), rec, trace, box, label, note));
       t.analyses[side].push_back(t.side_rows[side].back().failure);
       t.errors[side].push_back(t.side_rows[side].back().metrics.error_m);

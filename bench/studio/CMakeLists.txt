@@ -6,3 +6,10 @@ if(TARGET spatiallidar-studio AND TARGET studio_fixture)
     DEPENDS spatiallidar-studio studio_fixture
     USES_TERMINAL)
 endif()
+
+# One sort or filter change of the triage table at val size (Google Benchmark; medians).
+if(TARGET sl_studio_core)
+  add_executable(bench_triage bench_triage.cpp)
+  target_link_libraries(bench_triage PRIVATE sl_studio_core benchmark::benchmark)
+  sl_warnings(bench_triage)
+endif()

@@ -30,7 +30,7 @@ echo "machine: $(nproc) cores, load average $(cut -d' ' -f1-3 /proc/loadavg)"
 for sweeps in 1 10; do
   for redraw in auto full; do
     echo "--- $sweeps sweep(s), --redraw $redraw"
-    DISPLAY=$disp XDG_CONFIG_HOME=$tmp/xdg "$studio" --dataroot "$tmp/data" --qa "$tmp/qa.jsonl" \
+    DISPLAY=$disp XDG_CONFIG_HOME=$tmp/xdg XDG_CACHE_HOME=$tmp/cache "$studio" --dataroot "$tmp/data" --qa "$tmp/qa.jsonl" \
       --traces "$tmp/traces.jsonl" --size 1280x800 --bench-frames "$frames" --bench-sweeps "$sweeps" \
       --redraw "$redraw" 2>/dev/null
   done

@@ -24,7 +24,7 @@ set(sl_io_sources
   ${CMAKE_CURRENT_SOURCE_DIR}/pcd_header.cpp
   ${CMAKE_CURRENT_SOURCE_DIR}/module_loader.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/nuscenes_splits_embed.cpp)
-target_sources(sl_model PRIVATE ${sl_io_sources})
+target_sources(sl_model PRIVATE ${sl_io_sources} dataset_cache.cpp)
 # fuzz/ builds these alone (with model/classes.cpp), so a fuzz build needs no other part.
 set_property(GLOBAL PROPERTY SL_IO_SOURCES ${sl_io_sources})
 

@@ -45,7 +45,7 @@ def live_fixture(fixture_bin, tmp):
     with open(fx["qa"]) as f:
         recs = [json.loads(line) for line in f if line.strip()]
     rec = next(r for r in recs if r["task"] == "localization")
-    env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(tmp, "xdg"))
+    env = dict(os.environ, XDG_CONFIG_HOME=os.path.join(tmp, "xdg"), XDG_CACHE_HOME=os.path.join(tmp, "cache"))
     env.pop("DISPLAY", None)
     return fx, rec, env
 

@@ -204,7 +204,8 @@ def main():
     n = free_display()
     xvfb = subprocess.Popen(["Xvfb", ":%d" % n, "-screen", "0", "1280x800x24", "-nolisten", "tcp"],
                             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
-    env = dict(os.environ, DISPLAY=":%d" % n, XDG_CONFIG_HOME=os.path.join(tmp, "xdg"))
+    env = dict(os.environ, DISPLAY=":%d" % n, XDG_CONFIG_HOME=os.path.join(tmp, "xdg"),
+               XDG_CACHE_HOME=os.path.join(tmp, "cache"))
     try:
         wait_for(lambda: os.path.exists("/tmp/.X11-unix/X%d" % n), 20, "Xvfb :%d" % n)
         for name, timeout_s, expect in CASES:

@@ -50,6 +50,9 @@ def main():
 
         def shot(name, extra):
             out = os.path.join(tmp, name)
+            # Each run its own cache folder: a second open would say "(tables from the cache)"
+            # in the status line, and the runs are compared pixel for pixel.
+            env["XDG_CACHE_HOME"] = os.path.join(tmp, "cache_" + name)
             res = subprocess.run([a.studio, "--dataroot", fx["dataroot"], "--qa", fx["qa"], "--traces", fx["traces"],
                                   "--select", select, "--layout", "triage", "--size", "1280x800", "--screenshot", out]
                                  + extra, env=env, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,

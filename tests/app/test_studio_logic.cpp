@@ -287,3 +287,56 @@ TEST(StudioTriage, ComparingFiltersByWhichSideIsRightAndBinsTheDifference) {
   EXPECT_EQ(t.view, (std::vector<int>{0, 1, 2}));
   EXPECT_EQ(t.a_right_b_wrong, 0);
 }
+
+// A traces file: the triage rows come from the summaries, the record panel's trace is read when
+// drawn, and a file changed behind the studio's back is named instead of drawn.
+TEST(StudioTraces, FileBackedSetReadsTracesOnDemandAndNamesAChangedFile) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "sl_studio_traces";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::vector<model::Trace> traces;
+  for (int i = 0; i < 12; ++i) {
+    model::Trace t;
+    t.qa_id = "q" + std::to_string(i);
+    t.sample_token = "scan" + std::to_string(i / 4);
+    t.answer_text = "<loc>";
+    t.pred_xy = model::Vec2f{float(i), 1};
+    t.token_c = {{0, 0}, {float(i), 2}};
+    t.token_a = {-1.0f - i, 3.0f};
+    t.proposals = {{{0, 0}, {float(i), 1}, 2, 1, 2}};
+    t.j_star = 0;
+    t.beta_index = {0, 1};
+    t.beta = {0.5f, 0.5f};
+    traces.push_back(t);
+  }
+  const std::string path = (dir / "t.jsonl").string(), cache = (dir / "cache").string();
+  model::write_traces_jsonl(path, traces);
+  for (int pass = 0; pass < 2; ++pass) {  // parsed, then from the cache
+    TraceSet set;
+    open_traces(set, path, cache);
+    EXPECT_EQ(set.from_cache(), pass == 1);
+    ASSERT_EQ(set.size(), traces.size());
+    EXPECT_FLOAT_EQ(set.a_range.lo, -12);
+    EXPECT_FLOAT_EQ(set.a_range.hi, 3);
+    for (const auto& t : traces) {
+      const model::Trace* sum = set.summary(t.qa_id);
+      ASSERT_NE(sum, nullptr);
+      EXPECT_TRUE(sum->token_c.empty());
+      EXPECT_EQ(sum->pred_xy, t.pred_xy);
+      const model::Trace* full = set.find(t.qa_id);
+      ASSERT_NE(full, nullptr);
+      EXPECT_TRUE(*full == t);
+    }
+    EXPECT_EQ(set.find("nope"), nullptr);
+  }
+  TraceSet set;
+  open_traces(set, path, cache);
+  const model::Trace* kept = set.find("q0");  // loaded before the change: still drawn
+  ASSERT_NE(kept, nullptr);
+  std::ofstream(path, std::ios::app) << "\n";
+  EXPECT_EQ(set.find("q5"), nullptr);
+  EXPECT_NE(set.load_error("q5").find("changed since it was opened"), std::string::npos) << set.load_error("q5");
+  EXPECT_EQ(set.find("q0"), kept);
+  EXPECT_EQ(set.load_error("q0"), "");
+  fs::remove_all(dir);
+}
