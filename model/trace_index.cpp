@@ -138,10 +138,11 @@ Trace get_summary(CacheReader& r) {
 }  // namespace
 
 Trace trace_summary(Trace t) {
-  t.token_c = {};
-  t.token_a = {};
-  t.beta_index = {};
-  t.beta = {};
+  // Swapped with empty vectors so their memory goes too (`v = {}` keeps the capacity).
+  std::vector<Vec2f>().swap(t.token_c);
+  std::vector<float>().swap(t.token_a);
+  std::vector<int>().swap(t.beta_index);
+  std::vector<float>().swap(t.beta);
   return t;
 }
 

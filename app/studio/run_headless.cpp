@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 #include "app/studio/frame_timer.h"
 #include "app/studio/runners.h"
@@ -91,6 +92,11 @@ int run_headless(AppState& s) {
       viz::write_png(s.args.screenshot, ctx.read_pixels());
       std::printf("wrote %s (%dx%d, layout %s, redraw %s: canvas only in %d of %d frames)\n", s.args.screenshot.c_str(), w,
                   h, layout_name(s.layout), redraw_name(composer.mode()), composer.stats().partial, composer.stats().frames);
+      // For bench/scale: what the first frames cost in memory.
+      if (std::getenv("SL_REPORT_MEMORY")) {
+        const ResidentMemory m = resident_memory();
+        std::printf("memory after the first frames: VmRSS %.0f MB, VmHWM %.0f MB\n", m.rss_mb, m.peak_mb);
+      }
     }
     release_gpu_resources(s);
     s.renderer = nullptr;

@@ -76,7 +76,7 @@ StudioArgs parse_studio_args(int argc, char** argv) {
   s.help = args.help();
   if (s.help) return s;
   args.reject_unknown({"dataroot", "version", "qa", "checkpoint", "checkpoint-b", "traces", "traces-b",
-                       "screenshot", "select", "layout", "size", "backend", "backend-b", "backend-timeout", "bench-frames", "bench-sweeps", "frames", "ui-map", "colour", "redraw", "ask", "live", "layers"});
+                       "screenshot", "select", "layout", "size", "backend", "backend-b", "backend-timeout", "bench-frames", "bench-sweeps", "frames", "ui-map", "colour", "redraw", "ask", "live", "layers", "no-cache"});
   if (!args.positional().empty())
     throw UsageError("unexpected argument '" + args.positional().front() + "'");
   s.dataroot = args.get("dataroot", "");

@@ -2,8 +2,9 @@
 # Paper scale, end to end: simulate a val-sized dataroot (602 scenes x 10 keyframes, all val),
 # generate its QA, evaluate it with traces, and open the studio headless on the result.
 # Prints the traces' bytes per question, eval's peak memory (VmHWM, from its report) and the
-# studio's wall time and peak resident memory to its first frame (--screenshot: one frame,
-# then exit; measured with /usr/bin/time), opened with an empty cache folder and again, and
+# studio's wall time and peak resident memory to its first frame (--screenshot: a few frames,
+# then exit; measured with /usr/bin/time; VmRSS and VmHWM after those frames from the studio
+# itself, SL_REPORT_MEMORY=1), opened with an empty cache folder and again, and
 # the triage table's sort and filter times on the result (bench_triage). Not a CTest test:
 # timings are not pass/fail.
 #
@@ -69,13 +70,13 @@ for s in rep.get("shards", [rep]):
 PY
 if [[ -x $studio ]]; then
   # A cache folder of the run's own: the first open finds it empty, the second fills from it.
-  senv=(env XDG_CONFIG_HOME="$work/xdg_config" XDG_CACHE_HOME="$work/cache")
+  senv=(env XDG_CONFIG_HOME="$work/xdg_config" XDG_CACHE_HOME="$work/cache" SL_REPORT_MEMORY=1)
   sargs=(--dataroot "$work/sim" --qa "$work/qa.jsonl" --traces "$work/traces.jsonl" --screenshot "$work/first_frame.png")
   rm -rf "$work/cache"
   echo "--- studio: first frame (headless --screenshot), empty cache folder"
-  tm "${senv[@]}" "$studio" "${sargs[@]}" >/dev/null
+  tm "${senv[@]}" "$studio" "${sargs[@]}" | grep "^memory"
   echo "--- studio: opened a second time"
-  tm "${senv[@]}" "$studio" "${sargs[@]}" >/dev/null
+  tm "${senv[@]}" "$studio" "${sargs[@]}" | grep "^memory"
   echo "cache folder: $(du -sk "$work/cache" | cut -f1) KB"
 else
   echo "studio not built ($studio): skipped"
@@ -84,5 +85,5 @@ bt=$build/bench/studio/bench_triage
 if [[ -x $bt ]]; then
   echo "--- triage table: one sort or filter change (bench_triage, medians of 5)"
   SL_BENCH_DATAROOT="$work/sim" SL_BENCH_QA="$work/qa.jsonl" SL_BENCH_TRACES="$work/traces.jsonl" \
-    "$bt" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true 2>&1 | grep -E "median|rows"
+    "$bt" --benchmark_repetitions=5 --benchmark_report_aggregates_only=true 2>&1 | grep -E "_median"
 fi

@@ -112,7 +112,7 @@ TEST(StudioArgs, ParsesEveryFlag) {
                               "--checkpoint-b", "b.ckpt", "--screenshot", "o.png",
                               "--select", "tok/localization/0", "--layout", "annotate", "--size", "1024x640",
                               "--bench-frames", "50", "--bench-sweeps", "10", "--live", "--ask", "Where is the car?",
-                              "--redraw", "full", "--layers", "points,n_ref,hops"});
+                              "--redraw", "full", "--layers", "points,n_ref,hops", "--no-cache"});
   EXPECT_EQ(a.dataroot, "/d");
   EXPECT_EQ(a.qa, "q.jsonl");
   EXPECT_EQ(a.traces[0], "t.jsonl");
@@ -130,7 +130,9 @@ TEST(StudioArgs, ParsesEveryFlag) {
   EXPECT_EQ(a.ask, "Where is the car?");
   EXPECT_EQ(a.redraw, "full");
   EXPECT_EQ(a.layers, "points,n_ref,hops");
+  EXPECT_TRUE(a.no_cache);
   EXPECT_FALSE(parse({}).live);
+  EXPECT_FALSE(parse({}).no_cache);
   EXPECT_EQ(parse({}).redraw, "auto");
   EXPECT_TRUE(parse({"--help"}).help);
 }

@@ -36,7 +36,8 @@ void expect_matches(const model::TraceIndex& ix, const std::vector<model::Trace>
   bool any = false;
   for (size_t i = 0; i < traces.size(); ++i) {
     EXPECT_TRUE(ix.summary(i) == model::trace_summary(traces[i])) << "summary " << i;
-    EXPECT_TRUE(ix.summary(i).token_c.empty());
+    EXPECT_EQ(ix.summary(i).token_c.capacity(), 0u) << "a summary holds no per-token memory";
+    EXPECT_EQ(ix.summary(i).token_a.capacity(), 0u);
     EXPECT_TRUE(ix.load(i) == traces[i]) << "load " << i;
     for (float a : traces[i].token_a) {
       lo = any ? std::min(lo, a) : a;
