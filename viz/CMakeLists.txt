@@ -45,6 +45,7 @@ add_library(sl_viz STATIC
   colormap.cpp
   fonts.cpp
   figure_layout.cpp
+  label_placement.cpp
   figure_builders.cpp
   figure_builders_trace.cpp
   builder_parts.cpp

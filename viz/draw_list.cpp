@@ -10,6 +10,7 @@
 #include <cstdio>
 
 #include "viz/figure_style.h"
+#include "viz/label_placement.h"
 #include "viz/fonts.h"
 
 namespace viz {
@@ -309,40 +310,13 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
       line(O, c0, c1, col(b.edge), b.line_px);
     }
   }
-  // Labels after every box, so no box is drawn over another's label.
-  for (const auto& b : p.boxes) {
-    if (b.label.empty()) continue;
-    const Vec2 at = box_label_anchor(b, [&](Vec2 w) {
-      const ImVec2 q = px(w);
-      return Vec2{q.x, q.y};
-    });
-    text_at(O, fonts, tp.small, ImVec2(at[0] + 3, at[1]), Anchor::bottom_left, b.label, kInk, true);
-  }
-  for (const auto& a : p.arrows) {
-    arrow(O, px(a.from), px(a.to), col(a.color), a.line_px, a.head_px);
-    if (!a.label.empty()) {
-      // At the middle of the shaft, pushed off it below (mostly horizontal shafts) or to the
-      // left (mostly vertical ones): box labels sit at the top-right of their boxes.
-      const ImVec2 f = px(a.from), e = px(a.to);
-      const float dx = e.x - f.x, dy = e.y - f.y, len = std::max(1.0f, std::sqrt(dx * dx + dy * dy));
-      float nx = -dy / len, ny = dx / len;  // a normal; flip it to point down or left
-      if (std::fabs(dx) > std::fabs(dy) ? ny < 0 : nx > 0) {
-        nx = -nx;
-        ny = -ny;
-      }
-      const ImVec2 mid((f.x + e.x) * 0.5f + nx * tp.normal * 0.9f, (f.y + e.y) * 0.5f + ny * tp.normal * 0.9f);
-      text_at(O, fonts, tp.normal, mid, Anchor::center, a.label, a.color, true);
-    }
-  }
-  for (const auto& mk : p.markers) {
-    const ImVec2 c = px(mk.xy);
-    marker_shape(O, c, mk.shape, mk.size_px, mk.yaw, col(mk.fill), col(mk.edge), mk.edge_px);
-    if (!mk.label.empty())
-      text_at(O, fonts, tp.small, ImVec2(c.x + mk.size_px * 0.5f + 4, c.y), Anchor::left, mk.label, kInk, true);
-  }
-  for (const auto& t : p.texts) {
-    const ImVec2 c = add(px(t.xy), iv(t.offset_px));
-    text_at(O, fonts, tp.of(t.size), c, t.anchor, t.text, t.color, t.background);
+  for (const auto& a : p.arrows) arrow(O, px(a.from), px(a.to), col(a.color), a.line_px, a.head_px);
+  for (const auto& mk : p.markers)
+    marker_shape(O, px(mk.xy), mk.shape, mk.size_px, mk.yaw, col(mk.fill), col(mk.edge), mk.edge_px);
+  // Every label after every glyph, where place_labels() put it (no label on another's).
+  for (const PlacedLabel& l : place_labels(p, L, tp, fonts)) {
+    const LabelLook look = label_look(p, l);
+    text_at(O, fonts, l.px, ImVec2(l.rect.x, l.rect.y), Anchor::top_left, *look.text, look.color, look.background);
   }
   const float len_m = nice_step(2 * L.view.half_w, 5), len_px = len_m * L.px_per_m;
   if (p.scale_bar && std::isfinite(len_px) && len_px > 0 && len_px < L.plot.w) {

@@ -18,6 +18,7 @@
 #include "model/json_util.h"
 #include "viz/colormap.h"
 #include "viz/figure_style.h"
+#include "viz/label_placement.h"
 #include "viz/fonts.h"
 #include "viz/vector_canvas.h"
 
@@ -231,32 +232,12 @@ class Painter {
         c_.path({c0, c1}, false, kNoFill, line(b.edge, b.line_px));
       }
     }
-    for (const auto& b : p.boxes) {
-      if (b.label.empty()) continue;
-      const Vec2 at = box_label_anchor(b, [&](Vec2 w) { return L.to_px(w); });
-      text_at(tp.small, {at[0] + 3, at[1]}, Anchor::bottom_left, b.label, kInk, true);
-    }
-    for (const auto& a : p.arrows) {
-      const Vec2 f = L.to_px(a.from), e = L.to_px(a.to);
-      arrow(f, e, a.color, a.line_px, a.head_px);
-      if (a.label.empty()) continue;
-      const float dx = e[0] - f[0], dy = e[1] - f[1], len = std::max(1.0f, std::sqrt(dx * dx + dy * dy));
-      float nx = -dy / len, ny = dx / len;
-      if (std::fabs(dx) > std::fabs(dy) ? ny < 0 : nx > 0) {
-        nx = -nx;
-        ny = -ny;
-      }
-      text_at(tp.normal, {(f[0] + e[0]) * 0.5f + nx * tp.normal * 0.9f, (f[1] + e[1]) * 0.5f + ny * tp.normal * 0.9f},
-              Anchor::center, a.label, a.color, true);
-    }
-    for (const auto& mk : p.markers) {
-      const Vec2 c = L.to_px(mk.xy);
-      marker(c, mk.shape, mk.size_px, mk.yaw, mk.fill, mk.edge, mk.edge_px);
-      if (!mk.label.empty()) text_at(tp.small, {c[0] + mk.size_px * 0.5f + 4, c[1]}, Anchor::left, mk.label, kInk, true);
-    }
-    for (const auto& t : p.texts) {
-      const Vec2 c = L.to_px(t.xy);
-      text_at(tp.of(t.size), {c[0] + t.offset_px[0], c[1] + t.offset_px[1]}, t.anchor, t.text, t.color, t.background);
+    for (const auto& a : p.arrows) arrow(L.to_px(a.from), L.to_px(a.to), a.color, a.line_px, a.head_px);
+    for (const auto& mk : p.markers) marker(L.to_px(mk.xy), mk.shape, mk.size_px, mk.yaw, mk.fill, mk.edge, mk.edge_px);
+    // Every label after every glyph, where place_labels() put it (as the GL draw list does).
+    for (const PlacedLabel& l : place_labels(p, L, tp, fonts_)) {
+      const LabelLook look = label_look(p, l);
+      text_at(l.px, {l.rect.x, l.rect.y}, Anchor::top_left, *look.text, look.color, look.background);
     }
   }
 

@@ -4,7 +4,7 @@ add_library(sl_viz_test_fixture STATIC synthetic.cpp)
 target_link_libraries(sl_viz_test_fixture PUBLIC sl_model)
 sl_warnings(sl_viz_test_fixture)
 
-sl_add_test(NAME viz_figure_test SOURCES test_figure.cpp
+sl_add_test(NAME viz_figure_test SOURCES test_figure.cpp test_label_placement.cpp
             LIBS sl_viz sl_viz_headless sl_viz_test_fixture LABELS viz)
 sl_add_test(NAME viz_golden_test SOURCES test_golden.cpp
             LIBS sl_viz_headless sl_viz_test_fixture LABELS viz)
