@@ -164,6 +164,10 @@ struct AppState {
   RecentFiles recent;
   std::string recent_path;
   std::unique_ptr<AnnotationBridge> labels;
+  // Why the open QA file's labels cannot be edited ("" = they can, or none is open): its journal
+  // is held by another studio, or cannot be created or read. The records are then shown as the
+  // file holds them, without the journal's changes, and nothing is written.
+  std::string labels_readonly;
   std::string status;      // one line in the toolbar: last action or error
   std::vector<std::string> startup_log;  // what init_state opened, one line each
   bool startup_failed = false;           // a file, backend or live answer asked for on the command line failed

@@ -41,13 +41,27 @@ void after_change(AppState& s, bool ok, const std::string& what, const std::stri
 
 }  // namespace
 
+void draw_readonly_banner(AppState& s) {
+  if (s.labels_readonly.empty()) return;
+  const std::string text = "Labels are read-only: " + s.labels_readonly +
+                           ". The records are shown as the QA file holds them, without the journal's changes; "
+                           "nothing is written. Close the other studio, or open a copy of the QA file in a "
+                           "writable folder, to edit.";
+  ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(200, 80, 0, 255));
+  ImGui::TextWrapped("%s", text.c_str());
+  ImGui::PopStyleColor();
+  s.ui_map.note_last_item("labels_readonly", text);
+}
+
 void draw_annotate_panel(AppState& s, const ScreenRect& r) {
   if (!begin_fixed_window("Annotate", r)) {
     ImGui::End();
     return;
   }
+  if (!s.labels) draw_readonly_banner(s);
   if (!s.labels || s.selected < 0) {
-    ImGui::TextWrapped("Open a QA file and select a record to annotate it.");
+    ImGui::TextWrapped(s.labels_readonly.empty() ? "Open a QA file and select a record to annotate it."
+                                                 : "Nothing can be edited while the labels are read-only.");
     ImGui::End();
     return;
   }

@@ -368,6 +368,7 @@ void draw_triage_panel(AppState& s, const ScreenRect& r) {
     ImGui::PopStyleColor();
     s.ui_map.note_last_item("dataroot_banner", mismatch);
   }
+  draw_readonly_banner(s);
   ImGui::Text("%zu of %zu records", s.triage.view.size(), s.triage.rows().size());
   if (s.triage.error_range_active()) {
     ImGui::SameLine();

@@ -15,6 +15,10 @@ void draw_record_panel(AppState& s, const ScreenRect& r);
 void draw_live_panel(AppState& s, const ScreenRect& r);
 void draw_annotate_panel(AppState& s, const ScreenRect& r);
 
+// When the labels are read-only (AppState::labels_readonly): why, and what that means, in a
+// wrapped warning line (the triage and the annotate panel show it).
+void draw_readonly_banner(AppState& s);
+
 // Fixed window placement shared by the panels: no move, resize, collapse or saved settings.
 bool begin_fixed_window(const char* name, const ScreenRect& r, bool padding = true);
 

@@ -9,6 +9,7 @@
 
 #include <malloc.h>
 
+#include "app/studio/annotation/journal_file.h"
 #include "app/studio/annotation_bridge.h"
 #include "model/user_cache.h"
 #include "viz/figure_builders.h"
@@ -146,7 +147,13 @@ bool open_qa_action(AppState& s, const std::string& path) {
       s, RecentKind::qa, path,
       [&] {
         open_qa(s.data, path);
-        s.labels = AnnotationBridge::open(path, &restored);
+        s.labels_readonly.clear();
+        try {
+          s.labels = AnnotationBridge::open(path, &restored);
+        } catch (const JournalError& e) {  // browse without edits rather than not at all
+          s.labels.reset();
+          s.labels_readonly = e.what();
+        }
         s.annotate.export_path.clear();  // the default follows the new file
         s.selected = -1;
         s.triage.dirty = true;
@@ -154,7 +161,9 @@ bool open_qa_action(AppState& s, const std::string& path) {
       [&] {
         const std::string& mismatch = s.data.mismatch;
         return "opened " + path + ": " + std::to_string(s.data.records.size()) + " records" +
-               (restored.empty() ? "" : "; " + restored) + (mismatch.empty() ? "" : "; " + mismatch);
+               (restored.empty() ? "" : "; " + restored) +
+               (s.labels_readonly.empty() ? "" : "; labels read-only: " + s.labels_readonly) +
+               (mismatch.empty() ? "" : "; " + mismatch);
       });
 }
 

@@ -39,6 +39,11 @@ if(Python3_FOUND)
   # Each Xvfb test picks the first free display number: two started at once would pick the same
   # one, so they never run at the same time.
   set_tests_properties(studio_gui_xdotool PROPERTIES LABELS "gui" TIMEOUT 600 RESOURCE_LOCK xvfb_display)
+  # A journal held by another process, or one that cannot be opened: the QA file opens read-only.
+  add_test(NAME studio_readonly_labels
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_readonly_labels.py
+                   --studio $<TARGET_FILE:spatiallidar-studio> --fixture $<TARGET_FILE:studio_fixture>)
+  set_tests_properties(studio_readonly_labels PROPERTIES LABELS "gui" TIMEOUT 300)
   # The real checkpoint run live in the studio; skipped (exit 77) in a build without libtorch.
   add_test(NAME studio_live_checkpoint
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/test_live.py
