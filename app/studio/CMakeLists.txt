@@ -21,6 +21,7 @@ add_library(sl_studio_core STATIC
   panel_live.cpp
   panel_record.cpp
   panel_toolbar.cpp
+  panel_splitters.cpp
   panel_triage.cpp
   point_colouring.cpp
   recent_files.cpp

@@ -15,6 +15,7 @@
 #include "app/studio/recent_files.h"
 #include "app/studio/studio_args.h"
 #include "app/studio/studio_data.h"
+#include "app/studio/ui_layout.h"
 #include "app/studio/ui_map.h"
 #include "viz/figure.h"
 #include "viz/figure_layout.h"
@@ -168,6 +169,7 @@ struct AppState {
   // is held by another studio, or cannot be created or read. The records are then shown as the
   // file holds them, without the journal's changes, and nothing is written.
   std::string labels_readonly;
+  std::array<PanelSplit, 3> splits;  // per Layout: where the user dragged the splitters
   std::string status;      // one line in the toolbar: last action or error
   std::vector<std::string> startup_log;  // what init_state opened, one line each
   bool startup_failed = false;           // a file, backend or live answer asked for on the command line failed

@@ -15,6 +15,10 @@ void draw_record_panel(AppState& s, const ScreenRect& r);
 void draw_live_panel(AppState& s, const ScreenRect& r);
 void draw_annotate_panel(AppState& s, const ScreenRect& r);
 
+// The two handles between the panels (over the canvas's edges); dragging one sets the layout's
+// PanelSplit (ui_map names "splitter_left", "splitter_right").
+void draw_splitters(AppState& s, const UiLayout& l);
+
 // When the labels are read-only (AppState::labels_readonly): why, and what that means, in a
 // wrapped warning line (the triage and the annotate panel show it).
 void draw_readonly_banner(AppState& s);

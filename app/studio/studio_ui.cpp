@@ -96,7 +96,7 @@ void draw_frame(AppState& s, float width, float height) {
   if (!s.headless) handle_keys(s);
   poll_live(s);
   if (s.triage.dirty) refresh_triage(s);
-  const UiLayout l = compute_layout(s.layout, width, height);
+  const UiLayout l = compute_layout(s.layout, width, height, s.splits[static_cast<int>(s.layout)]);
   draw_toolbar(s, l.toolbar);
   draw_triage_panel(s, l.left);
   draw_canvas_panel(s, l.canvas);
@@ -105,6 +105,7 @@ void draw_frame(AppState& s, float width, float height) {
     case Layout::live: draw_live_panel(s, l.right); break;
     case Layout::annotate: draw_annotate_panel(s, l.right); break;
   }
+  draw_splitters(s, l);
   draw_files_panel(s, {0, 0, width, height});
   s.ui_map.note("canvas", l.canvas);
   if (!s.args.ui_map.empty() && s.frame % 10 == 3) write_ui_map(s.args.ui_map, s.ui_map);

@@ -120,6 +120,38 @@ def main():
         img = shot("3_points_on.png")
         check(img.count(crect, viridis_dark, step=2) > points_before * 0.5, "number key 1 shows the scan again")
 
+        # 2a. Drag the left splitter: the canvas gets the space the table gives up, and back.
+        def drag(name, dx):
+            it = ui_items(ui)[name]
+            x, y = int(it["x"] + it["w"] / 2), int(it["y"] + it["h"] / 2)
+            subprocess.run(["xdotool", "mousemove", "--sync", str(x), str(y)], env=env, check=True)
+            time.sleep(0.2)
+            subprocess.run(["xdotool", "mousedown", "1"], env=env, check=True)
+            at = x
+            for k in range(1, 5):  # in steps, as a hand drags
+                to = min(1279, max(0, x + dx * k // 4))  # the screen's edge stops the hand
+                if to != at:  # --sync waits for a motion, and there is none to the same spot
+                    subprocess.run(["xdotool", "mousemove", "--sync", str(to), str(y)], env=env, check=True)
+                    at = to
+                time.sleep(0.15)
+            subprocess.run(["xdotool", "mouseup", "1"], env=env, check=True)
+            settle()
+
+        before = ui_items(ui)["canvas"]
+        drag("splitter_left", -120)
+        after = ui_items(ui)["canvas"]
+        check(abs((before["x"] - after["x"]) - 120) <= 8 and abs((after["w"] - before["w"]) - 120) <= 8,
+              "dragging the left splitter 120 px left widens the canvas by as much (x %d -> %d, w %d -> %d)"
+              % (before["x"], after["x"], before["w"], after["w"]))
+        drag("splitter_right", 2000)  # far past the window: the right panel keeps its minimum
+        right = ui_items(ui)["canvas"]
+        check(1280 - (right["x"] + right["w"]) >= 239, "the right panel never gets narrower than 240 px (%d)"
+              % (1280 - (right["x"] + right["w"])))
+        drag("splitter_left", 120)
+        drag("splitter_right", -2000)  # and back: the canvas keeps at least 200 px
+        back = ui_items(ui)["canvas"]
+        check(back["w"] >= 199, "the canvas never gets narrower than 200 px (%d)" % back["w"])
+
         # 2b. Tooltips: hovering a layer toggle or a failure chip says what it is.
         def hover(name):
             it = ui_items(ui)[name]
