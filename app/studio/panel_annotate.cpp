@@ -121,9 +121,9 @@ void draw_annotate_panel(AppState& s, const ScreenRect& r) {
   }
   ImGui::Separator();
   if (in.rule_violations.empty()) {
-    ImGui::TextColored({0.0f, 0.55f, 0.35f, 1.0f}, "Passes the docs/qa_rules.md rules on this scan.");
+    text_wrapped_colored({0.0f, 0.55f, 0.35f, 1.0f}, "Passes the docs/qa_rules.md rules on this scan.");
   } else {
-    ImGui::TextColored({0.8f, 0.2f, 0.0f, 1.0f}, "Breaks %zu docs/qa_rules.md rule(s):", in.rule_violations.size());
+    text_wrapped_colored({0.8f, 0.2f, 0.0f, 1.0f}, "Breaks %zu docs/qa_rules.md rule(s):", in.rule_violations.size());
     for (const auto& v : in.rule_violations) {
       ImGui::Bullet();
       ImGui::TextWrapped("%s", v.c_str());
@@ -131,7 +131,7 @@ void draw_annotate_panel(AppState& s, const ScreenRect& r) {
   }
   ImGui::Separator();
   if (!in.message.empty()) ImGui::TextWrapped("%s", in.message.c_str());
-  ImGui::TextDisabled("journal: %s", s.labels->journal_path().c_str());
+  text_wrapped_disabled("journal: %s", s.labels->journal_path().c_str());
   // The export goes where the user says; the source QA file is never the target (the output
   // helper refuses an output that is one of the command's inputs).
   if (in.export_path.empty()) in.export_path = s.data.qa_path + ".corrected.jsonl";

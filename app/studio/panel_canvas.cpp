@@ -56,7 +56,10 @@ void draw_colorbar(ImDrawList* dl, const ScreenRect& r, const viz::Colorbar& bar
   const char* label = label_text.c_str();
   const viz::ScalarRange range{bar.scale.lo, bar.scale.hi};
   // As wide as the label needs, so it is never cut.
-  const float w = std::max(160.0f, ImGui::CalcTextSize(label).x), h = 10, x0 = r.x + r.w - w - 12, y0 = r.y + r.h - 34;
+  const float w = std::max(160.0f, ImGui::CalcTextSize(label).x), h = 10, x0 = r.x + r.w - w - 12;
+  // The figure's scale bar sits at the bottom-left, over at most ~45 % of the width: a narrow
+  // canvas puts the colour bar above it instead of on it.
+  const float y0 = r.y + r.h - (x0 - 6 < r.x + r.w * 0.45f + 24 ? 78 : 34);
   dl->AddRectFilled({x0 - 6, y0 - 20}, {x0 + w + 6, y0 + h + 16}, IM_COL32(255, 255, 255, 225), 4.0f);
   const int steps = 32;
   for (int i = 0; i < steps; ++i) {

@@ -31,7 +31,7 @@ void side_result(AppState& s, int side) {
   if (sd.worker) {
     const std::string busy = sd.worker->busy_text();
     if (!busy.empty()) {
-      ImGui::TextDisabled("%s...", busy.c_str());
+      text_wrapped_disabled("%s...", busy.c_str());
       s.ui_map.note_last_item(item_name("live_busy", side), busy);
     }
     if (sd.worker->restartable()) {
@@ -50,10 +50,10 @@ void side_result(AppState& s, int side) {
   if (trace) {
     ImGui::TextWrapped("answer: %s", trace->answer_text.c_str());
     s.ui_map.note_last_item(item_name("live_answer", side), trace->answer_text);
-    if (trace->pred_class) ImGui::Text("class: %s", trace->pred_class->c_str());
-    if (trace->pred_xy) ImGui::Text("p^ = (%.2f, %.2f)%s", (*trace->pred_xy)[0], (*trace->pred_xy)[1],
+    if (trace->pred_class) ImGui::TextWrapped("class: %s", trace->pred_class->c_str());
+    if (trace->pred_xy) ImGui::TextWrapped("p^ = (%.2f, %.2f)%s", (*trace->pred_xy)[0], (*trace->pred_xy)[1],
                                     trace->fallback ? " (p~ kept)" : "");
-    ImGui::Text("time: encode %s%.1f ms, answer %.1f ms", timing.encoding_cached ? "(cached) " : "", timing.encode_ms,
+    ImGui::TextWrapped("time: encode %s%.1f ms, answer %.1f ms", timing.encoding_cached ? "(cached) " : "", timing.encode_ms,
                 timing.answer_ms);
     if (!timing.snapped.empty()) {
       std::string note = "snapped to the model's 0.25 m grid:";
@@ -74,7 +74,7 @@ void draw_live_panel(AppState& s, const ScreenRect& r) {
     return;
   }
   if (!LiveModel::built_with_network())
-    ImGui::TextColored({0.8f, 0.2f, 0.0f, 1.0f}, "Built without the network: traces files and --backend only.");
+    text_wrapped_colored({0.8f, 0.2f, 0.0f, 1.0f}, "Built without the network: traces files and --backend only.");
   draw_record_summary(s, false);
   ImGui::Separator();
   const bool run = ImGui::Button("Run on selected record");
@@ -99,7 +99,7 @@ void draw_live_panel(AppState& s, const ScreenRect& r) {
   if (!s.live.unknown_words.empty()) {
     std::string words;
     for (const auto& w : s.live.unknown_words) words += (words.empty() ? "'" : ", '") + w + "'";
-    ImGui::TextColored({0.8f, 0.2f, 0.0f, 1.0f}, "Unknown words: %s", words.c_str());
+    text_wrapped_colored({0.8f, 0.2f, 0.0f, 1.0f}, "Unknown words: %s", words.c_str());
   }
   if (ImGui::Checkbox("Compare side by side (A | B, one view)", &s.live.compare))
     s.triage.view_dirty = true;  // the comparison filters and columns come and go with it

@@ -23,7 +23,7 @@ namespace {
 
 void object_line(const char* role, const std::optional<model::QaObject>& o) {
   if (!o) return;
-  ImGui::Text("%-12s %s at (%.2f, %.2f)", role, o->cls.c_str(), o->xy[0], o->xy[1]);
+  ImGui::TextWrapped("%-12s %s at (%.2f, %.2f)", role, o->cls.c_str(), o->xy[0], o->xy[1]);
 }
 
 // What a model answered: its name, the answer text, the class and p^; `side` is "" for A
@@ -31,8 +31,8 @@ void object_line(const char* role, const std::optional<model::QaObject>& o) {
 void answer_lines(const model::Trace& t, const char* side) {
   ImGui::TextWrapped("%smodel: %s (%s)", side, t.model.c_str(), t.variant.c_str());
   ImGui::TextWrapped("%sanswer: %s", side, t.answer_text.c_str());
-  if (t.pred_class) ImGui::Text("%spredicted class: %s", side, t.pred_class->c_str());
-  if (t.pred_xy) ImGui::Text("%sp^ = (%.2f, %.2f)", side, (*t.pred_xy)[0], (*t.pred_xy)[1]);
+  if (t.pred_class) ImGui::TextWrapped("%spredicted class: %s", side, t.pred_class->c_str());
+  if (t.pred_xy) ImGui::TextWrapped("%sp^ = (%.2f, %.2f)", side, (*t.pred_xy)[0], (*t.pred_xy)[1]);
 }
 
 // A side's trace for the selected record below a separator, with its answer lines; null (and
@@ -71,18 +71,18 @@ void draw_record_summary(AppState& s, bool with_trace) {
   object_line("target", r->target);
   object_line("reference", r->reference);
   object_line("intermediate", r->intermediate);
-  if (r->maneuver) ImGui::Text("maneuver %s: feasible = %s", r->maneuver->c_str(), r->feasible && *r->feasible ? "yes" : "no");
+  if (r->maneuver) ImGui::TextWrapped("maneuver %s: feasible = %s", r->maneuver->c_str(), r->feasible && *r->feasible ? "yes" : "no");
   if (s.labels) {
     const auto st = s.labels->status(s.selected);
-    ImGui::Text("label: %s%s", model::label_status_name(st), s.labels->edited(s.selected) ? " (corrected)" : "");
+    ImGui::TextWrapped("label: %s%s", model::label_status_name(st), s.labels->edited(s.selected) ? " (corrected)" : "");
     const std::string note = s.labels->note(s.selected);
     if (!note.empty()) ImGui::TextWrapped("note: %s", note.c_str());
   }
   if (!with_trace) return;
   const model::Trace* t = side_answer(s, 0, "No trace for this record (open a traces file or run the model in Live model).");
   if (!t) return;
-  if (t->p_coarse) ImGui::Text("p~ = (%.2f, %.2f)%s", (*t->p_coarse)[0], (*t->p_coarse)[1], t->fallback ? " (fallback)" : "");
-  ImGui::Text("j* = %d of M = %zu, |N_ref| = %zu", t->j_star, t->proposals.size(), t->beta_index.size());
+  if (t->p_coarse) ImGui::TextWrapped("p~ = (%.2f, %.2f)%s", (*t->p_coarse)[0], (*t->p_coarse)[1], t->fallback ? " (fallback)" : "");
+  ImGui::TextWrapped("j* = %d of M = %zu, |N_ref| = %zu", t->j_star, t->proposals.size(), t->beta_index.size());
   if (!t->proposals.empty() && s.data.scene_token == r->sample_token) {  // zero-shot readout, as `eval` prints it
     model::ObjectShares z;
     model::add_scan_proposals(s.data.scene, *t, z);
@@ -116,29 +116,29 @@ void draw_record_summary(AppState& s, bool with_trace) {
     ImGui::TextWrapped("%s", line.c_str());
     s.ui_map.note_last_item("record_hop" + std::to_string(k + 1), line);
   }
-  if (t->offset) ImGui::Text("learned offset (%.2f, %.2f) m, included in p^", (*t->offset)[0], (*t->offset)[1]);
-  ImGui::Text("time: encoder %.1f, LM %.1f, PRL %.1f ms", t->encoder_ms, t->lm_ms, t->prl_ms);
+  if (t->offset) ImGui::TextWrapped("learned offset (%.2f, %.2f) m, included in p^", (*t->offset)[0], (*t->offset)[1]);
+  ImGui::TextWrapped("time: encoder %.1f, LM %.1f, PRL %.1f ms", t->encoder_ms, t->lm_ms, t->prl_ms);
   for (const auto& row : s.triage.rows()) {
     if (row.record != s.selected) continue;
     const auto& m = row.metrics;
     if (m.error_m)
-      ImGui::Text("error %.2f m   hit @%g %s  @%g %s  @%g %s", *m.error_m, model::kHitRadii[0], m.hit[0] ? "yes" : "no",
+      ImGui::TextWrapped("error %.2f m   hit @%g %s  @%g %s  @%g %s", *m.error_m, model::kHitRadii[0], m.hit[0] ? "yes" : "no",
                   model::kHitRadii[1], m.hit[1] ? "yes" : "no", model::kHitRadii[2], m.hit[2] ? "yes" : "no");
-    if (m.class_correct) ImGui::Text("class %s", *m.class_correct ? "right" : "wrong");
-    if (m.answer_correct) ImGui::Text("yes/no %s", *m.answer_correct ? "right" : "wrong");
+    if (m.class_correct) ImGui::TextWrapped("class %s", *m.class_correct ? "right" : "wrong");
+    if (m.answer_correct) ImGui::TextWrapped("yes/no %s", *m.answer_correct ? "right" : "wrong");
     const auto& f = row.failure;
-    ImGui::Text("failure: %s%s", model::loc_failure_name(f.loc), f.class_miss ? " + class miss" : "");
+    ImGui::TextWrapped("failure: %s%s", model::loc_failure_name(f.loc), f.class_miss ? " + class miss" : "");
     if (f.loc == model::LocFailure::retrieval_miss)
-      ImGui::Text("best positive proposal j=%d has alpha rank %d", f.best_positive, f.best_positive_rank);
+      ImGui::TextWrapped("best positive proposal j=%d has alpha rank %d", f.best_positive, f.best_positive_rank);
     if (f.loc != model::LocFailure::not_applicable) {
-      if (f.box_known) ImGui::Text("|P+| = %d (target box + %g m)", f.num_positive, model::kPositiveBoxMargin);
-      else ImGui::Text("|P+| = %d (%g m radius, no box)", f.num_positive, model::kPositiveRadius);
+      if (f.box_known) ImGui::TextWrapped("|P+| = %d (target box + %g m)", f.num_positive, model::kPositiveBoxMargin);
+      else ImGui::TextWrapped("|P+| = %d (%g m radius, no box)", f.num_positive, model::kPositiveRadius);
       // How near any beta could bring p^: tells a face-only view (geometry) from a model error.
       const auto c = model::prl_ceiling(*t, r->target->xy, viz::trace_r_agg(*t));
       if (c.given_j_star != model::kNoHull)
-        ImGui::Text("ceiling: best beta for this j* is %.2f m off", c.given_j_star);
+        ImGui::TextWrapped("ceiling: best beta for this j* is %.2f m off", c.given_j_star);
       if (c.best_proposal_j >= 0)
-        ImGui::Text("ceiling: best proposal j=%d, best beta: %.2f m off", c.best_proposal_j, c.best_proposal);
+        ImGui::TextWrapped("ceiling: best proposal j=%d, best beta: %.2f m off", c.best_proposal_j, c.best_proposal);
     }
   }
 }

@@ -2,11 +2,38 @@
 // the tools, undo / redo, and one status line.
 #include <imgui.h>
 
+#include <cstdarg>
+#include <cstdio>
+
 #include "app/studio/annotation_bridge.h"
 #include "app/studio/panels.h"
 #include "app/studio/studio_actions.h"
 
 namespace app {
+
+namespace {
+void text_wrapped_v(const ImVec4& colour, const char* fmt, va_list args) {
+  char buf[2048];
+  std::vsnprintf(buf, sizeof buf, fmt, args);
+  ImGui::PushStyleColor(ImGuiCol_Text, colour);
+  ImGui::TextWrapped("%s", buf);
+  ImGui::PopStyleColor();
+}
+}  // namespace
+
+void text_wrapped_colored(const ImVec4& colour, const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  text_wrapped_v(colour, fmt, args);
+  va_end(args);
+}
+
+void text_wrapped_disabled(const char* fmt, ...) {
+  va_list args;
+  va_start(args, fmt);
+  text_wrapped_v(ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled), fmt, args);
+  va_end(args);
+}
 
 bool begin_fixed_window(const char* name, const ScreenRect& r, bool padding) {
   ImGui::SetNextWindowPos({r.x, r.y}, ImGuiCond_Always);

@@ -2,6 +2,8 @@
 // and changes the AppState only through its fields and studio_actions.h.
 #pragma once
 
+#include <imgui.h>
+
 #include "app/studio/app_state.h"
 #include "app/studio/ui_layout.h"
 
@@ -22,6 +24,10 @@ void draw_splitters(AppState& s, const UiLayout& l);
 // When the labels are read-only (AppState::labels_readonly): why, and what that means, in a
 // wrapped warning line (the triage and the annotate panel show it).
 void draw_readonly_banner(AppState& s);
+
+// Text wrapped at the panel's edge (never cut), in a colour or in the disabled grey.
+void text_wrapped_colored(const ImVec4& colour, const char* fmt, ...) IM_FMTARGS(2);
+void text_wrapped_disabled(const char* fmt, ...) IM_FMTARGS(1);
 
 // Fixed window placement shared by the panels: no move, resize, collapse or saved settings.
 bool begin_fixed_window(const char* name, const ScreenRect& r, bool padding = true);
