@@ -18,6 +18,7 @@ add_library(sl_studio_core STATIC
   panel_annotate.cpp
   panel_canvas.cpp
   panel_files.cpp
+  file_browser.cpp
   panel_live.cpp
   panel_record.cpp
   panel_toolbar.cpp

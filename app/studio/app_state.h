@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "app/studio/bev_view.h"
+#include "app/studio/file_browser.h"
 #include "app/studio/live_worker.h"
 #include "app/studio/point_colouring.h"
 #include "app/studio/recent_files.h"
@@ -137,6 +138,11 @@ struct FileInputs {
   bool open = false;  // the Open panel is shown
   std::string dataroot, qa;
   std::array<std::string, kNumSides> checkpoint, traces;  // per side
+  // The browser under the path fields: which field it fills (null = closed) and what it shows.
+  std::string* browse_field = nullptr;
+  bool browse_folders = false;  // the field takes a folder (a dataroot): "Use this folder"
+  std::vector<std::string> browse_suffixes;
+  FolderListing browse;
 };
 
 struct FrameStats {

@@ -58,6 +58,7 @@ void draw_toolbar(AppState& s, const ScreenRect& r) {
                    ImGuiWindowFlags_NoBringToFrontOnFocus);
   ImGui::PopStyleVar();
   if (ImGui::Button("Open...")) s.files.open = !s.files.open;
+  s.ui_map.note_last_item("open_files");
   ImGui::SameLine();
   const Layout layouts[] = {Layout::triage, Layout::live, Layout::annotate};
   const char* names[] = {"Triage", "Live model", "Annotate"};
@@ -91,6 +92,7 @@ void draw_toolbar(AppState& s, const ScreenRect& r) {
   ImGui::EndDisabled();
   ImGui::SameLine(0, 16);
   ImGui::TextUnformatted(s.status.c_str());
+  s.ui_map.note_last_item("status", s.status);
   // Second row: layers (number keys 1-7), colouring (8), colour scale.
   for (int i = 0; i < kNumLayerToggles; ++i) {
     if (i) ImGui::SameLine();

@@ -217,6 +217,23 @@ def main():
         check(os.path.exists(out_path) and sum(1 for _ in open(out_path)) > 0,
               "Export corrected QA writes the typed path (%s)" % ui_items(ui)["export"]["text"])
 
+        # 4d. Open a dataroot by browsing to it: Open..., Browse, up one folder, into data/, use it.
+        click("open_files")
+        click("browse_dataroot")
+        check(ui_items(ui)["browse_folder"]["text"] == os.path.realpath(fx["dataroot"]),
+              "Browse starts in the dataroot field's folder (%s)" % ui_items(ui)["browse_folder"]["text"])
+        click("browse_up")
+        shot("4d_browser.png")
+        check("browse_entry_data" in ui_items(ui) and "browse_entry_qa.jsonl" not in ui_items(ui),
+              "one folder up it lists the folder data/ and, for a dataroot, no files")
+        click("browse_entry_data")
+        click("browse_use_folder")
+        click("open_dataroot")
+        status = ui_items(ui)["status"]["text"]
+        check(status.startswith("opened " + os.path.realpath(fx["dataroot"])) and "keyframes" in status,
+              "the browsed dataroot opens: %s" % status)
+        click("open_files")  # closed again
+
         # 5. SIGKILL in the middle of annotating; reopening restores every journaled change.
         click("row4")
         killed_id = ui_items(ui)["row4"]["text"]

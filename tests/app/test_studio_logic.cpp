@@ -10,6 +10,7 @@
 #include "app/cli/args.h"
 #include "app/studio/bev_view.h"
 #include "viz/bev_layers.h"
+#include "app/studio/file_browser.h"
 #include "app/studio/frame_timer.h"
 #include "app/studio/point_colouring.h"
 #include "app/studio/recent_files.h"
@@ -340,5 +341,32 @@ TEST(StudioTraces, FileBackedSetReadsTracesOnDemandAndNamesAChangedFile) {
   EXPECT_NE(set.load_error("q5").find("changed since it was opened"), std::string::npos) << set.load_error("q5");
   EXPECT_EQ(set.find("q0"), kept);
   EXPECT_EQ(set.load_error("q0"), "");
+  fs::remove_all(dir);
+}
+
+// The Open panel's browser lists folders first, then the files the field takes; hidden entries
+// are left out and an unreadable folder is named, not thrown.
+TEST(FileBrowser, ListsFoldersThenMatchingFilesAndNamesAMissingFolder) {
+  const fs::path dir = fs::path(::testing::TempDir()) / "sl_browse";
+  fs::remove_all(dir);
+  fs::create_directories(dir / "zeta");
+  fs::create_directories(dir / "alpha");
+  fs::create_directories(dir / ".hidden");
+  for (const char* f : {"b.jsonl", "a.jsonl", "notes.txt", ".secret.jsonl", "m.ckpt"}) std::ofstream(dir / f) << "x";
+  const FolderListing l = list_folder(dir.string(), {".jsonl"});
+  EXPECT_EQ(l.error, "");
+  EXPECT_EQ(l.folder, dir.lexically_normal().string());
+  std::vector<std::string> names;
+  for (const auto& e : l.entries) names.push_back(e.name + (e.is_folder ? "/" : ""));
+  EXPECT_EQ(names, (std::vector<std::string>{"alpha/", "zeta/", "a.jsonl", "b.jsonl"}));
+  EXPECT_EQ(l.entries[2].bytes, 1u);
+  EXPECT_EQ(list_folder(dir.string(), {}, false).entries.size(), 2u) << "folders only";
+  EXPECT_EQ(list_folder(dir.string(), {}).entries.size(), 6u) << "every visible file";
+  const FolderListing missing = list_folder((dir / "nope").string(), {});
+  EXPECT_TRUE(missing.entries.empty());
+  EXPECT_NE(missing.error.find("nope"), std::string::npos) << missing.error;
+  EXPECT_EQ(browse_start((dir / "a.jsonl").string()), dir.lexically_normal().string());
+  EXPECT_EQ(browse_start((dir / "alpha").string()), (dir / "alpha").lexically_normal().string());
+  EXPECT_EQ(browse_start((dir / "gone" / "x.jsonl").string()), fs::current_path().string());
   fs::remove_all(dir);
 }
