@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """A QA file whose labels cannot be edited opens read-only instead of failing: with its journal
-held by another process (an flock, as a second studio holds it) and with a journal that cannot be
-opened (a folder in its place, what a read-only folder gives too, which root cannot reproduce).
+held by another process (an flock, as a second studio holds it), with a journal that cannot be
+opened (a folder in its place) and in a folder nobody may write (chattr +i, which holds for root).
 The studio exits 0, shows every record, names the reason in the status line and in a banner of the
 window (--ui-map after a headless frame), and writes nothing: the QA file and the journal keep
 their bytes.
@@ -75,6 +75,23 @@ def main():
         run("unopenable", journal)
         if digest(fx["qa"]) != qa_before or os.listdir(journal):
             failures.append("unopenable: something was written")
+
+        # A read-only folder. Root writes anywhere, so the folder is made immutable (chattr +i),
+        # which stops root too; where chattr is not available that part is skipped.
+        ro = os.path.join(tmp, "read-only")
+        os.mkdir(ro)
+        shutil.copy(fx["qa"], os.path.join(ro, "qa.jsonl"))
+        if subprocess.run(["chattr", "+i", ro], stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL).returncode == 0:
+            try:
+                fx["qa"] = os.path.join(ro, "qa.jsonl")
+                journal = fx["qa"] + ".journal"
+                run("read_only_folder", "cannot create the journal")
+                if os.listdir(ro) != ["qa.jsonl"]:
+                    failures.append("read_only_folder: something was written into the folder")
+            finally:
+                subprocess.run(["chattr", "-i", ro])
+        else:
+            print("skipped: chattr +i is not available here, the read-only folder case is not run")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
     for f in failures:
