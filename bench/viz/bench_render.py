@@ -9,13 +9,16 @@ nuScenes devkit renders BEV (mpl_bev.py), in one run, the two alternating, N tim
       render did before they became modules)
   (b) a batch of K figures in one process, the way a paper's figure set is made:
       `render --ids ids.txt --figure scene --out DIR` vs `mpl_bev.py --batch ... K tokens`;
-      per figure = batch time / K, and the marginal figure = (batch - single) / (K - 1)
+      per figure = batch time / K, and the marginal figure = (batch of L - batch of K) / (L - K)
+      (--batch K, --batch-large L: 10 and 30 by default; --jobs 1 for render)
 
 Prints medians of wall time and of CPU time (user + sys of the process and its threads;
 steadier than wall time when other jobs share the cores), their ratios, and the load
-average before and after. Goal: matplotlib / spatiallidar >= 20 for (a).
+average before and after. Goal: matplotlib / spatiallidar >= 20 for (a). It also times the
+floor of the design (osmesa_floor: an OSMesa 3.3 core context, one triangle, the pixels read
+back, nothing else linked) and prints render / floor (goal <= 1.5x).
 
-usage: bench_render.py [--bin build/app/cli/spatiallidar] [--repeats 7] [--batch 10]
+usage: bench_render.py [--bin build/app/cli/spatiallidar] [--repeats 7] [--batch 10] [--batch-large 30]
 Simulates one scene of --batch keyframes with `spatiallidar sim` (the first seed with a
 keyframe of >= 70 boxes, else the one with the most) in a temporary folder; (a) draws
 its keyframe with the most boxes."""
@@ -77,13 +80,15 @@ def main():
     ap.add_argument("--bin", default=None)
     ap.add_argument("--repeats", type=int, default=7)
     ap.add_argument("--batch", type=int, default=10, help="figures per batch for (b)")
+    ap.add_argument("--batch-large", type=int, default=30, help="figures of the larger batch (marginal figure)")
     args = ap.parse_args()
     binary = args.bin or find_bin()
     work = tempfile.mkdtemp(prefix="sl_bench_viz_")
     best = None
     for seed in range(1, 13):
         d = os.path.join(work, "sim%d" % seed)
-        subprocess.run([binary, "sim", "--out", d, "--scenes", "1", "--frames", str(args.batch), "--seed", str(seed),
+        subprocess.run([binary, "sim", "--out", d, "--scenes", "1", "--frames", str(max(args.batch, args.batch_large)),
+                        "--seed", str(seed),
                         "--quiet"], check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         kf = keyframes(d)
         most = max(k[1] for k in kf)
@@ -93,7 +98,8 @@ def main():
             break
     dataroot, kf, _ = best
     sample, n_boxes, n_pts = max(kf, key=lambda k: k[1])  # (a) draws the keyframe with the most boxes
-    tokens = [k[0] for k in kf]
+    all_tokens = [k[0] for k in kf]
+    tokens = all_tokens[:args.batch]
     print("binary: %s" % binary)
     print("(a) scan: %s sample %s: %d points, %d boxes" % (dataroot, sample, n_pts, n_boxes))
     print("(b) batch: %d keyframes of the same scene, %d-%d points, %d-%d boxes" %
@@ -103,6 +109,11 @@ def main():
     ids = os.path.join(work, "ids.txt")
     with open(ids, "w") as f:
         f.write("\n".join(tokens) + "\n")
+    ids_large = os.path.join(work, "ids_large.txt")
+    with open(ids_large, "w") as f:
+        f.write("\n".join(all_tokens) + "\n")
+    os.makedirs(os.path.join(work, "ours_large"), exist_ok=True)
+    os.makedirs(os.path.join(work, "mpl_large"), exist_ok=True)
     os.makedirs(os.path.join(work, "ours_batch"), exist_ok=True)
     os.makedirs(os.path.join(work, "mpl_batch"), exist_ok=True)
     py = "/usr/bin/python3"
@@ -114,8 +125,16 @@ def main():
                    "--out", os.path.join(work, "ours_batch")],
         "mpl_k": [py, os.path.join(HERE, "mpl_bev.py"), "--batch", dataroot, VERSION, os.path.join(work, "mpl_batch")]
         + tokens,
+        "ours_l": [binary, "render", "--dataroot", dataroot, "--ids", ids_large, "--figure", "scene", "--size", "1024",
+                   "--jobs", "1", "--out", os.path.join(work, "ours_large")],
+        "mpl_l": [py, os.path.join(HERE, "mpl_bev.py"), "--batch", dataroot, VERSION, os.path.join(work, "mpl_large")]
+        + all_tokens,
     }
+    cmds["ours_k"] += ["--jobs", "1"]
     bindir = os.path.dirname(os.path.abspath(binary))
+    floor = os.path.join(os.path.dirname(os.path.dirname(bindir)), "bench", "viz", "osmesa_floor")
+    if os.path.exists(floor):
+        cmds["floor"] = [floor, "1024"]
     modules = [os.path.join(bindir, m) for m in
                ("libspatiallidar_net.so", "libspatiallidar_pcd.so", "libspatiallidar_vtp.so")]
     modules = [m for m in modules if os.path.exists(m)]
@@ -138,6 +157,10 @@ def main():
     print("  matplotlib (devkit style)     %8.1f %8.1f" % (ms(med["mpl_1"][0]), ms(med["mpl_1"][1])))
     print("  ratio matplotlib / ours       %7.1fx %7.1fx   (goal >= 20x)" %
           (med["mpl_1"][0] / med["ours_1"][0], med["mpl_1"][1] / med["ours_1"][1]))
+    if "floor" in med:
+        print("  OSMesa floor (context, 1 tri) %8.1f %8.1f" % (ms(med["floor"][0]), ms(med["floor"][1])))
+        print("  ratio ours / floor            %7.2fx %7.2fx   (goal <= 1.5x)" %
+              (med["ours_1"][0] / med["floor"][0], med["ours_1"][1] / med["floor"][1]))
     if "ours_1_preloaded" in med:
         print("  render, modules preloaded     %8.1f %8.1f   (%d modules: torch, PCL, VTK mapped as before the split)" %
               (ms(med["ours_1_preloaded"][0]), ms(med["ours_1_preloaded"][1]), len(modules)))
@@ -146,15 +169,17 @@ def main():
     for name, key in (("spatiallidar render --ids", "ours_k"), ("matplotlib --batch", "mpl_k")):
         print("  %-26s whole %8.1f %8.1f" % (name, ms(med[key][0]), ms(med[key][1])))
     per = {k: (med[k + "_k"][0] / K, med[k + "_k"][1] / K) for k in ("ours", "mpl")}
-    marg = {k: ((med[k + "_k"][0] - med[k + "_1"][0]) / (K - 1), (med[k + "_k"][1] - med[k + "_1"][1]) / (K - 1))
-            for k in ("ours", "mpl")} if K > 1 else None
+    L = len(all_tokens)
+    marg = {k: ((med[k + "_l"][0] - med[k + "_k"][0]) / (L - K), (med[k + "_l"][1] - med[k + "_k"][1]) / (L - K))
+            for k in ("ours", "mpl")} if L > K else None
     print("  per figure (batch / %d)       ours %7.1f %7.1f   matplotlib %7.1f %7.1f   ratio %.1fx wall, %.1fx cpu" %
           (K, ms(per["ours"][0]), ms(per["ours"][1]), ms(per["mpl"][0]), ms(per["mpl"][1]),
            per["mpl"][0] / per["ours"][0], per["mpl"][1] / per["ours"][1]))
     if marg:
-        print("  marginal figure ((batch - single) / %d) ours %7.1f %7.1f   matplotlib %7.1f %7.1f   ratio %.1fx wall, "
-              "%.1fx cpu" % (K - 1, ms(marg["ours"][0]), ms(marg["ours"][1]), ms(marg["mpl"][0]), ms(marg["mpl"][1]),
-                             marg["mpl"][0] / marg["ours"][0], marg["mpl"][1] / marg["ours"][1]))
+        print("  marginal figure ((batch of %d - batch of %d) / %d) ours %7.1f %7.1f   matplotlib %7.1f %7.1f   "
+              "ratio %.1fx wall, %.1fx cpu   (goal >= 15x)" %
+              (L, K, L - K, ms(marg["ours"][0]), ms(marg["ours"][1]), ms(marg["mpl"][0]), ms(marg["mpl"][1]),
+               marg["mpl"][0] / marg["ours"][0], marg["mpl"][1] / marg["ours"][1]))
     print("\nload average after: %s" % " ".join(loadavg()))
     print("images: %s/ours.png %s/mpl.png %s/ours_batch/ %s/mpl_batch/" % (work, work, work, work))
 
