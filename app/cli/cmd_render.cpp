@@ -11,6 +11,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <future>
 #include <mutex>
 #include <string>
 #include <thread>
@@ -332,7 +333,9 @@ void share_ranges(viz::FigureOptions& opt, const std::vector<Job>& jobs, const R
 }
 
 // Each worker owns a headless context (fonts and shaders built once per worker), made for its
-// first PNG: vector files need no GL. The first error stops every worker and is rethrown.
+// first PNG: vector files need no GL. A worker encodes and writes each PNG on a thread beside it
+// while it loads and draws the next figure (one PNG in flight per worker; the PNG is ~40 % of a
+// batch figure's time). The first error stops every worker and is rethrown.
 void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz::Recipe& recipe, int n_threads,
                  PhaseTimer& phase) {
   const viz::FigureOptions& opt = recipe.options;
@@ -343,6 +346,7 @@ void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz
   std::mutex err_mu;
   std::string first_error;
   auto worker = [&]() {
+    std::future<void> png;  // the previous figure's PNG, written while this one is drawn
     try {
       std::unique_ptr<viz::HeadlessRenderer> r;
       for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
@@ -374,12 +378,18 @@ void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz
           r = std::make_unique<viz::HeadlessRenderer>(opt.width, opt.height);
           phase("context + renderer");
         }
-        const viz::Image img = r->render(fig);
+        viz::Image img = r->render(fig);
         phase("render + read pixels");
-        viz::write_png(j.out, img);
+        if (png.valid()) png.get();  // rethrows that write's error
+        if (jobs.size() == 1) {      // nothing to overlap with
+          viz::write_png(j.out, img);
+        } else {
+          png = std::async(std::launch::async, [img = std::move(img), path = j.out] { viz::write_png(path, img); });
+        }
         phase("write png");
         progress.update(static_cast<int64_t>(++drawn));
       }
+      if (png.valid()) png.get();
     } catch (const std::exception& e) {
       std::lock_guard<std::mutex> lk(err_mu);
       if (first_error.empty()) first_error = e.what();

@@ -21,6 +21,13 @@ cut -d'"' -f4 "$dir/qa.jsonl" | head -n 12 >"$dir/ids.txt"
 echo '{"figure": "qa", "size": 96, "out": "{id}.png"}' >"$dir/recipe.json"
 "$BIN" render --dataroot "$dir/sim" --qa "$dir/qa.jsonl" --ids "$dir/ids.txt" --recipe "$dir/recipe.json" \
   --out "$dir/fig_all" 2>/dev/null || fail "render --ids exited $?"
+# The batch writes each PNG on a thread beside the drawing of the next: every file is whole and
+# equals the same figure drawn alone (written inline).
+first=$(head -n 1 "$dir/ids.txt")
+"$BIN" render --dataroot "$dir/sim" --qa "$dir/qa.jsonl" --id "$first" --figure qa --size 96 \
+  --out "$dir/alone.png" 2>/dev/null || fail "render --id exited $?"
+cmp -s "$dir/alone.png" "$dir/fig_all/$(echo "$first" | tr '/' '_').png" ||
+  cmp -s "$dir/alone.png" "$dir/fig_all/$first.png" || fail "the batch's first figure differs from it drawn alone"
 for i in 0 1 2; do
   "$BIN" render --dataroot "$dir/sim" --qa "$dir/qa.jsonl" --ids "$dir/ids.txt" --recipe "$dir/recipe.json" \
     --shard $i/3 --out "$dir/fig_shard" 2>/dev/null || fail "render --shard $i/3 exited $?"
