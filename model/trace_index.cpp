@@ -158,7 +158,7 @@ TraceIndex TraceIndex::open(const std::string& path, const std::string& cache_di
   const auto stamp = stamp_file(path);
   if (!stamp) throw std::runtime_error(path + ": cannot open (no such file)");
   ix.stamp_ = *stamp;
-  const std::string entry = cache_entry(cache_dir, path);
+  const std::string entry = cache_entry_path(cache_dir, "traces", ix.stamp_.path);  // as cache_entry() names it
   if (ix.read_cache(entry)) return ix;
 
   for_each_trace_in_file(path, [&](Trace&& t, const TraceLineRef& q, const TraceLineRef& b) {

@@ -4,8 +4,6 @@
 #include <cstdio>
 #include <numeric>
 #include <ctime>
-#include <fstream>
-#include <string>
 
 namespace app {
 
@@ -20,17 +18,6 @@ FrameTimes summarize_frame_times(std::vector<double> ms) {
   t.mean = std::accumulate(ms.begin(), ms.end(), 0.0) / static_cast<double>(n);
   t.max = ms.back();
   return t;
-}
-
-ResidentMemory resident_memory() {
-  ResidentMemory m;
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line)) {
-    if (line.rfind("VmRSS:", 0) == 0) m.rss_mb = std::stod(line.substr(6)) / 1024.0;
-    if (line.rfind("VmHWM:", 0) == 0) m.peak_mb = std::stod(line.substr(6)) / 1024.0;
-  }
-  return m;
 }
 
 double process_cpu_ms() {

@@ -15,11 +15,7 @@ FrameTimes summarize_frame_times(std::vector<double> ms);
 // CPU time of this process (all threads) in ms: with LP_NUM_THREADS=0 llvmpipe rasterises on
 // the calling thread, so this is the frame's cost even when other processes share the cores.
 double process_cpu_ms();
-// The process's resident and peak resident memory (VmRSS, VmHWM of /proc/self/status), MB.
-struct ResidentMemory {
-  double rss_mb = 0, peak_mb = 0;
-};
-ResidentMemory resident_memory();
+
 // "frames 200  median 7.91 ms  p90 8.40 ms  mean 8.02 ms  max 12.3 ms"
 std::string format_frame_times(const FrameTimes& t);
 

@@ -15,6 +15,7 @@
 #include "app/studio/studio_actions.h"
 #include "app/studio/studio_ui.h"
 #include "app/studio/ui_composer.h"
+#include "model/process_memory.h"
 #include "viz/gl_renderer.h"
 #include "viz/headless.h"
 
@@ -96,7 +97,7 @@ int run_headless(AppState& s) {
       if (!s.args.ui_map.empty()) write_ui_map(s.args.ui_map, s.ui_map);
       // For bench/scale: what the first frames cost in memory.
       if (std::getenv("SL_REPORT_MEMORY")) {
-        const ResidentMemory m = resident_memory();
+        const model::ResidentMemory m = model::resident_memory();
         std::printf("memory after the first frames: VmRSS %.0f MB, VmHWM %.0f MB\n", m.rss_mb, m.peak_mb);
       }
     }

@@ -7,8 +7,6 @@
 #include <cstdio>
 #include <exception>
 
-#include <malloc.h>
-
 #include "app/studio/annotation/journal_file.h"
 #include "app/studio/annotation_bridge.h"
 #include "model/user_cache.h"
@@ -60,8 +58,6 @@ void init_state(AppState& s, const StudioArgs& args) {
   if (!args.qa.empty()) log(open_qa_action(s, args.qa));
   for (int side = 0; side < kNumSides; ++side)
     if (!args.traces[side].empty()) log(open_traces_action(s, side, args.traces[side]));
-  // Parsing large tables leaves freed heap pages behind; give them back before the UI starts.
-  malloc_trim(0);
   for (int side = 0; side < kNumSides; ++side)
     if (!args.checkpoint[side].empty()) log(open_checkpoint_action(s, side, args.checkpoint[side]));
   // A backend says hello on its worker. The window does not wait for that; a screenshot and

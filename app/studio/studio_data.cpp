@@ -43,20 +43,32 @@ void open_qa(StudioData& d, const std::string& path) {
   d.mismatch = dataroot_mismatch(d);
 }
 
+namespace {
+
+// The shared colour scale of a_i: [lo, hi] over every trace, never empty.
+viz::ScalarRange a_range_of(const std::optional<std::pair<float, float>>& lo_hi) {
+  viz::ScalarRange r{0, 1};
+  if (lo_hi) r = {lo_hi->first, lo_hi->second};
+  if (r.hi <= r.lo) r.hi = r.lo + 1e-3f;
+  return r;
+}
+
+}  // namespace
+
 TraceSet traces_from(std::vector<model::Trace> traces, const std::string& label) {
   TraceSet set;
   set.path = label;
   set.traces_ = std::move(traces);
-  bool any = false;
+  std::optional<std::pair<float, float>> lo_hi;
   for (size_t i = 0; i < set.traces_.size(); ++i) {
     set.by_qa_id_[set.traces_[i].qa_id] = i;
     for (float a : set.traces_[i].token_a) {
-      set.a_range.lo = any ? std::min(set.a_range.lo, a) : a;
-      set.a_range.hi = any ? std::max(set.a_range.hi, a) : a;
-      any = true;
+      if (!lo_hi) lo_hi = std::make_pair(a, a);
+      lo_hi->first = std::min(lo_hi->first, a);
+      lo_hi->second = std::max(lo_hi->second, a);
     }
   }
-  if (set.a_range.hi <= set.a_range.lo) set.a_range.hi = set.a_range.lo + 1e-3f;
+  set.a_range = a_range_of(lo_hi);
   return set;
 }
 
@@ -70,8 +82,7 @@ void open_traces(TraceSet& set, const std::string& path, const std::string& cach
   TraceSet fresh;
   fresh.path = path;
   for (size_t i = 0; i < index->size(); ++i) fresh.by_qa_id_[index->summary(i).qa_id] = i;
-  if (const auto& r = index->a_range()) fresh.a_range = {r->first, r->second};
-  if (fresh.a_range.hi <= fresh.a_range.lo) fresh.a_range.hi = fresh.a_range.lo + 1e-3f;
+  fresh.a_range = a_range_of(index->a_range());
   fresh.index_ = std::move(index);
   set = std::move(fresh);
 }

@@ -4,7 +4,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iterator>
 #include <algorithm>
 #include <map>
@@ -14,18 +13,12 @@
 #include <nlohmann/json.hpp>
 
 #include "model/dataset.h"
+#include "model/process_memory.h"
 #include "model/progress.h"
 #include "model/qa/generator.h"
 
 namespace model {
 
-double peak_rss_mb() {
-  std::ifstream f("/proc/self/status");
-  std::string line;
-  while (std::getline(f, line))
-    if (line.rfind("VmHWM:", 0) == 0) return std::stod(line.substr(6)) / 1024.0;
-  return 0;
-}
 
 EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const std::vector<QaRecord>& records,
                     const EvalOptions& opt) {
@@ -107,7 +100,7 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
   progress.finish();
   rep.mean_query_ms = rep.queries ? sum_q / rep.queries : 0;
   rep.mean_encode_ms = rep.scans ? sum_e / rep.scans : 0;
-  rep.peak_rss_mb = peak_rss_mb();
+  rep.peak_rss_mb = resident_memory().peak_mb;
   // A run that answered nothing fails in the caller: its traces file is not left behind (the
   // uncommitted writer removes its temp file). A shard may be empty and still writes one.
   if (traces && (rep.queries > 0 || opt.shard_count > 1)) traces->commit();

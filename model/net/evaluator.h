@@ -30,7 +30,4 @@ struct EvalOptions {
 EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const std::vector<QaRecord>& records,
                     const EvalOptions& opt);
 
-// VmHWM of this process in MB (0 where /proc is unavailable).
-double peak_rss_mb();
-
 }  // namespace model
