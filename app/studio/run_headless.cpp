@@ -93,8 +93,7 @@ int run_headless(AppState& s) {
       viz::write_png(s.args.screenshot, ctx.read_pixels());
       std::printf("wrote %s (%dx%d, layout %s, redraw %s: canvas only in %d of %d frames)\n", s.args.screenshot.c_str(), w,
                   h, layout_name(s.layout), redraw_name(composer.mode()), composer.stats().partial, composer.stats().frames);
-      // The widgets of the frame just written, for scripted checks of a headless run.
-      if (!s.args.ui_map.empty()) write_ui_map(s.args.ui_map, s.ui_map);
+      // draw_frame wrote the --ui-map of this, the last, frame.
       // For bench/scale: what the first frames cost in memory.
       if (std::getenv("SL_REPORT_MEMORY")) {
         const model::ResidentMemory m = model::resident_memory();

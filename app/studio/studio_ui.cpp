@@ -108,7 +108,7 @@ void draw_frame(AppState& s, float width, float height) {
   draw_splitters(s, l);
   draw_files_panel(s, {0, 0, width, height});
   s.ui_map.note("canvas", l.canvas);
-  if (!s.args.ui_map.empty() && s.frame % 10 == 3) write_ui_map(s.args.ui_map, s.ui_map);
+  if (!s.args.ui_map.empty()) write_ui_map(s.args.ui_map, s.ui_map, s.frame);
   ++s.frame;
 }
 

@@ -33,11 +33,15 @@ void UiMap::note(const std::string& name, const ScreenRect& r, const std::string
   items.push_back({name, r, text});
 }
 
-void write_ui_map(const std::string& path, const UiMap& map) {
+void write_ui_map(const std::string& path, const UiMap& map, long frame) {
   nlohmann::json items = nlohmann::json::object();
   for (const auto& it : map.items)
     items[it.name] = {{"x", it.rect.x}, {"y", it.rect.y}, {"w", it.rect.w}, {"h", it.rect.h}, {"text", it.text}};
-  model::write_output(path, nlohmann::json{{"items", items}}.dump(1) + "\n");
+  // Written every frame for the scripted tests, so it must not wait for the disk: `bulk` still
+  // renames into place (a reader never sees half a file) but does not fsync.
+  model::OutputFile out(path, {}, model::Durability::bulk);
+  out.write(nlohmann::json{{"frame", frame}, {"items", items}}.dump(1) + "\n");
+  out.commit();
 }
 
 }  // namespace app

@@ -27,7 +27,9 @@ struct UiMap {
   void tooltip_for_last_item(const char* text);
 };
 
-// {"items": {"row0": {"x":..,"y":..,"w":..,"h":..,"text":".."}, ...}} via a temporary file + rename.
-void write_ui_map(const std::string& path, const UiMap& map);
+// {"frame": N, "items": {"row0": {"x":..,"y":..,"w":..,"h":..,"text":".."}, ...}} via a temporary
+// file + rename. `frame` counts the frames drawn before this one: a script that sent input waits
+// until it has grown by a few, and then knows the studio has seen the input.
+void write_ui_map(const std::string& path, const UiMap& map, long frame);
 
 }  // namespace app

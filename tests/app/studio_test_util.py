@@ -89,3 +89,20 @@ def ui_items(path):
     """The widgets of the studio's last --ui-map write (written through a rename: never half a file)."""
     with open(path) as f:
         return json.load(f)["items"]
+
+
+def ui_frame(path):
+    """The number of the frame the studio's last --ui-map write describes (-1 before the first)."""
+    try:
+        with open(path) as f:
+            return json.load(f)["frame"]
+    except (OSError, ValueError, KeyError):
+        return -1
+
+
+def wait_frames(path, n=3, timeout=60):
+    """Waits until the studio has drawn `n` more frames. Input sent before the call is then seen:
+    GLFW reads the X events at the start of a frame, and ImGui acts on them in that frame. On a
+    loaded machine a frame can take a second; fixed sleeps lose clicks and drags there."""
+    f0 = ui_frame(path)
+    wait_for(lambda: ui_frame(path) >= f0 + n, timeout, "%d more frames of the studio" % n)

@@ -26,7 +26,8 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from studio_test_util import Image, free_display, make_fixture, ui_items, viridis_dark, wait_for  # noqa: E402
+from studio_test_util import (Image, free_display, make_fixture, ui_items, viridis_dark, wait_for,  # noqa: E402
+                               wait_frames)
 
 SKIP = 77
 BACKENDS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "backends")
@@ -97,7 +98,7 @@ def run_case(a, fx, env, tmp, name, timeout_s, expect):
         it = items()[item]
         x, y = int(it["x"] + it["w"] / 2), int(it["y"] + it["h"] / 2)
         subprocess.run(["xdotool", "mousemove", "--sync", str(x), str(y)], env=env, check=True)
-        time.sleep(0.2)
+        wait_frames(ui, 2)  # the hover is seen before the press
         subprocess.run(["xdotool", "click", "1"], env=env, check=True)
 
     def key(k):

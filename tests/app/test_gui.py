@@ -16,7 +16,8 @@ import tempfile
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from studio_test_util import Image, free_display, make_fixture, ui_items, viridis_dark, wait_for  # noqa: E402
+from studio_test_util import (Image, free_display, make_fixture, ui_items, viridis_dark, wait_for,  # noqa: E402
+                               wait_frames)
 
 FAILURES = []
 
@@ -76,13 +77,13 @@ def main():
                        stdout=subprocess.DEVNULL, timeout=30)
 
         def settle():
-            time.sleep(1.0)
+            wait_frames(ui)
 
         def click(name):
             it = ui_items(ui)[name]
             x, y = int(it["x"] + it["w"] / 2), int(it["y"] + it["h"] / 2)
             subprocess.run(["xdotool", "mousemove", "--sync", str(x), str(y)], env=env, check=True)
-            time.sleep(0.2)
+            settle()
             subprocess.run(["xdotool", "click", "1"], env=env, check=True)
             settle()
             return it
@@ -125,15 +126,16 @@ def main():
             it = ui_items(ui)[name]
             x, y = int(it["x"] + it["w"] / 2), int(it["y"] + it["h"] / 2)
             subprocess.run(["xdotool", "mousemove", "--sync", str(x), str(y)], env=env, check=True)
-            time.sleep(0.2)
+            settle()
             subprocess.run(["xdotool", "mousedown", "1"], env=env, check=True)
+            settle()  # ImGui sees the press on the splitter before the hand moves
             at = x
-            for k in range(1, 5):  # in steps, as a hand drags
+            for k in range(1, 5):  # in steps, as a hand drags; each seen in a frame of its own
                 to = min(1279, max(0, x + dx * k // 4))  # the screen's edge stops the hand
                 if to != at:  # --sync waits for a motion, and there is none to the same spot
                     subprocess.run(["xdotool", "mousemove", "--sync", str(to), str(y)], env=env, check=True)
                     at = to
-                time.sleep(0.15)
+                    settle()
             subprocess.run(["xdotool", "mouseup", "1"], env=env, check=True)
             settle()
 
@@ -209,7 +211,12 @@ def main():
         # 4c. Export to a path the user types.
         out_path = os.path.join(tmp, "exported by hand.jsonl")
         click("export_path")
-        key("ctrl+a")
+        # ImGui's own keys (select all in a field) are read as held or not at each frame: hold
+        # them across frames, or a loaded machine sees neither the press nor the release.
+        subprocess.run(["xdotool", "keydown", "ctrl+a"], env=env, check=True)
+        settle()
+        subprocess.run(["xdotool", "keyup", "ctrl+a"], env=env, check=True)
+        settle()
         subprocess.run(["xdotool", "type", "--delay", "20", out_path], env=env, check=True)
         settle()
         check(ui_items(ui)["export_path"]["text"] == out_path, "the export path field holds the typed path")
