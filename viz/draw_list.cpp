@@ -18,7 +18,6 @@ namespace {
 
 ImU32 col(Rgba c) { return IM_COL32(c.r, c.g, c.b, c.a); }
 ImVec2 iv(Vec2 p) { return ImVec2(p[0], p[1]); }
-ImVec2 add(ImVec2 a, ImVec2 b) { return ImVec2(a.x + b.x, a.y + b.y); }
 
 // Screen coordinates farther than this from the origin lie beyond any framebuffer. Geometry is
 // clipped to it before ImGui sees it: ImGui converts clip coordinates to int, and a dash or

@@ -9,7 +9,6 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <iterator>
 #include <stdexcept>
 
 namespace viz {
@@ -34,10 +33,18 @@ std::string default_font_path() {
 }
 
 FontSet::FontSet(std::string ttf_path) : path_(std::move(ttf_path)) {
-  std::ifstream in(path_, std::ios::binary);
+  std::ifstream in(path_, std::ios::binary | std::ios::ate);
   if (!in)
     throw std::runtime_error(path_ + ": cannot read the figure font (install fonts-dejavu-core or set SL_FONT)");
-  ttf_.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  // One read of the whole file: a character iterator costs ~5 ms for DejaVu's 740 KB, a
+  // noticeable part of a one-figure run.
+  const std::streamoff size = in.tellg();
+  if (size < 0 || size > (std::streamoff(64) << 20))  // a folder, or not a font file
+    throw std::runtime_error(path_ + ": not a TrueType font (expected a .ttf file of at most 64 MB)");
+  in.seekg(0);
+  ttf_.resize(size_t(size));
+  if (!in.read(reinterpret_cast<char*>(ttf_.data()), std::streamsize(ttf_.size())))
+    throw std::runtime_error(path_ + ": cannot read the figure font (install fonts-dejavu-core or set SL_FONT)");
   if (ttf_.size() < 12) throw std::runtime_error(path_ + ": not a TrueType font (file too small)");
 }
 
@@ -55,12 +62,19 @@ void FontSet::ensure(const std::vector<float>& px) {
   if (missing || !atlas_) rebuild();
 }
 
+void FontSet::AtlasDeleter::operator()(ImFontAtlas* atlas) const {
+  for (ImFontConfig& cfg : atlas->ConfigData) cfg.FontDataOwnedByAtlas = false;  // ttf_ is ours
+  delete atlas;
+}
+
 void FontSet::rebuild() const {
   std::sort(sizes_.begin(), sizes_.end());
-  auto atlas = std::make_unique<ImFontAtlas>();
+  std::unique_ptr<ImFontAtlas, AtlasDeleter> atlas(new ImFontAtlas());
   for (int s : sizes_) {
     ImFontConfig cfg;
-    cfg.FontDataOwnedByAtlas = false;  // ttf_ outlives the atlas
+    // "Owned" only so that ImGui reads ttf_ in place; AtlasDeleter takes it back. ttf_
+    // outlives the atlas.
+    cfg.FontDataOwnedByAtlas = true;
     cfg.OversampleH = 1;
     cfg.OversampleV = 1;
     cfg.PixelSnapH = true;

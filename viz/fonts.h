@@ -43,7 +43,12 @@ class FontSet {
   std::vector<unsigned char> ttf_;
   // Baked lazily, so the first ensure() builds the atlas once with every size it needs.
   mutable std::vector<int> sizes_;
-  mutable std::unique_ptr<ImFontAtlas> atlas_;
+  // The atlas reads the font from ttf_ without a copy of its own per size (ImGui copies data
+  // it does not own, 740 KB each); the deleter hands that ownership back before ImGui frees.
+  struct AtlasDeleter {
+    void operator()(ImFontAtlas* atlas) const;
+  };
+  mutable std::unique_ptr<ImFontAtlas, AtlasDeleter> atlas_;
   mutable int generation_ = 0;
 };
 

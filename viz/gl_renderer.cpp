@@ -41,9 +41,15 @@ const char* kListFs = R"(#version 330 core
 in vec2 v_uv;
 in vec4 v_color;
 uniform sampler2D atlas;             // alpha in the red channel
+uniform sampler2D splat;             // the plot's small points over its background, RGBA
 out vec4 frag;
-// uv.x >= 5: a point quad, uv - (10, 0) in [-1, 1]^2 across the disc; else atlas coverage.
+// uv.x >= 5: a point quad, uv - (10, 0) in [-1, 1]^2 across the disc; uv.x <= -5: the splat
+// layer at uv + (10, 0); else atlas coverage.
 void main() {
+  if (v_uv.x <= -5.0) {
+    frag = texture(splat, v_uv + vec2(10.0, 0.0)) * v_color;
+    return;
+  }
   float a;
   if (v_uv.x >= 5.0) {
     float d = length(v_uv - vec2(10.0, 0.0));
@@ -157,11 +163,10 @@ struct GlRenderer::Impl {
   FontSet fonts;
   PanelPainter painter;
   GLuint list_prog = 0;
-  GLint u_fb = -1, u_atlas = -1;
-  GLuint splat_tex = 0, splat_fbo = 0;
+  GLint u_fb = -1, u_atlas = -1, u_splat = -1;
+  GLuint splat_tex = 0;
   int splat_w = 0, splat_h = 0;
   std::vector<uint32_t> splat_acc;  // RGBA8 of the plot area: background, then points over it
-  GLint target_fb = 0;              // the framebuffer being drawn (for the splat blit)
   GLuint list_vao = 0, list_vbo = 0, list_ibo = 0, quad_ibo = 0;
   GLuint atlas_tex = 0;
   int atlas_generation = -1;
@@ -193,11 +198,16 @@ struct GlRenderer::Impl {
     glScissor(GLint(r.x), GLint(fb_h - (r.y + r.h)), GLsizei(r.w), GLsizei(r.h));
   }
 
-  // The draw-list program with the font atlas bound, its vertex array and vertex buffer.
+  // The draw-list program with the font atlas and the splat layer bound, its vertex array and
+  // vertex buffer. Every draw binds the same two textures: llvmpipe compiles one shader
+  // variant per texture and blend set-up, ~15 ms each.
   void use_list_program() {
     glUseProgram(list_prog);
     glUniform2f(u_fb, float(fb_w), float(fb_h));
     glUniform1i(u_atlas, 0);
+    glUniform1i(u_splat, 1);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, splat_tex);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, atlas_tex);
     glBindVertexArray(list_vao);
@@ -224,14 +234,14 @@ struct GlRenderer::Impl {
   }
 
   // Small points (<= kSplatMax px: the scan) are splatted on the CPU into one RGBA layer
-  // of the plot area, drawn as a single textured quad; larger ones (tokens, N_ref) are
+  // of the plot area, drawn as a single textured quad by the figure program; larger ones (tokens, N_ref) are
   // quads with a round anti-aliased disc. On llvmpipe each primitive costs ~1-2 us of
   // set-up and binning: 35k GL_POINTS cost ~55 ms of CPU, sprites (gl_PointSize) and
   // quads more, the splat ~2 ms. The studio's software-GL window gains the same.
   static constexpr float kSplatMax = 3.5f;
 
   // Source-over of a square of `size` px centred at (px, py) into the opaque plot image,
-  // stored bottom-up like a GL texture so the blit is a straight copy.
+  // stored bottom-up like a GL texture.
   void splat(float px, float py, float size, Rgba c) {
     if (!(size > 0 && size <= 64)) size = 1;
     const int s = std::max(1, int(std::lround(size)));
@@ -255,8 +265,10 @@ struct GlRenderer::Impl {
     scissor(L.plot);
   }
 
-  // The plot background with every small-point layer splatted over it, copied into the
-  // framebuffer (a same-size blit: a memory copy in llvmpipe), or a plain clear.
+  // The plot background with every small-point layer splatted over it, drawn as one opaque
+  // quad whose pixels map one to one onto the layer's texels (nearest), or a plain clear.
+  // Not glBlitFramebuffer: llvmpipe blits with a shader of its own, compiled on first use
+  // (~18 ms of a one-figure run).
   void draw_plot_base(const Panel& p, const PanelLayout& L) {
     const Rgba bg = p.plot_background;
     bool any = false;
@@ -287,15 +299,21 @@ struct GlRenderer::Impl {
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, splat_w, splat_h, 0, GL_RGBA, GL_UNSIGNED_BYTE, splat_acc.data());
     glActiveTexture(GL_TEXTURE0);
-    if (!splat_fbo) glGenFramebuffers(1, &splat_fbo);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(splat_fbo));
-    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, splat_tex, 0);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target_fb));
-    glDisable(GL_SCISSOR_TEST);
-    const GLint dx = GLint(L.plot.x), dy = GLint(fb_h - (L.plot.y + L.plot.h));
-    glBlitFramebuffer(0, 0, splat_w, splat_h, dx, dy, dx + splat_w, dy + splat_h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    glEnable(GL_SCISSOR_TEST);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(target_fb));
+    // The scissor's pixels (scissor(L.plot)): x from GLint(plot.x), rows counted from the
+    // bottom from GLint(fb_h - plot bottom), in the y-down pixels of the vertex shader. The
+    // texture's first row is the plot's bottom one (v = 0); uv.x is shifted by -10.
+    const float x0 = float(GLint(L.plot.x)), x1 = x0 + float(splat_w);
+    const float bottom = float(fb_h - GLint(fb_h - (L.plot.y + L.plot.h))), top = bottom - float(splat_h);
+    const ImU32 white = IM_COL32(255, 255, 255, 255);
+    quads.assign({{ImVec2(x0, top), ImVec2(-10, 1), white},
+                  {ImVec2(x1, top), ImVec2(-9, 1), white},
+                  {ImVec2(x1, bottom), ImVec2(-9, 0), white},
+                  {ImVec2(x0, bottom), ImVec2(-10, 0), white}});
+    bind_program(L);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(quads.size() * sizeof(ImDrawVert)), quads.data(), GL_STREAM_DRAW);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quad_ibo);
+    glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, nullptr);
+    glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, list_ibo);
   }
 
   // Large points (tokens, N_ref; > kSplatMax px or sized per point): quads with a round,
@@ -342,7 +360,6 @@ struct GlRenderer::Impl {
   void begin(int w, int h) {
     fb_w = w;
     fb_h = h;
-    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fb);
     glViewport(0, 0, w, h);
     glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
@@ -394,6 +411,7 @@ GlRenderer::GlRenderer(const RendererOptions& opt) {
   I.list_prog = link(kListVs, kListFs, "figure");
   I.u_fb = glGetUniformLocation(I.list_prog, "fb");
   I.u_atlas = glGetUniformLocation(I.list_prog, "atlas");
+  I.u_splat = glGetUniformLocation(I.list_prog, "splat");
   glGenTextures(1, &I.splat_tex);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, I.splat_tex);
@@ -401,6 +419,10 @@ GlRenderer::GlRenderer(const RendererOptions& opt) {
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  // Complete from the start (one texel), so a figure without a scan binds the same kind of
+  // texture as one with it and reuses its compiled shader.
+  const uint32_t texel = 0xffffffffu;
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, &texel);
   glActiveTexture(GL_TEXTURE0);
 
   glGenVertexArrays(1, &I.list_vao);
@@ -438,7 +460,6 @@ GlRenderer::~GlRenderer() {
   glDeleteBuffers(3, bufs);
   if (I.atlas_tex) glDeleteTextures(1, &I.atlas_tex);
   if (I.splat_tex) glDeleteTextures(1, &I.splat_tex);
-  if (I.splat_fbo) glDeleteFramebuffers(1, &I.splat_fbo);
   if (I.target_tex) glDeleteTextures(1, &I.target_tex);
   if (I.target_fbo) glDeleteFramebuffers(1, &I.target_fbo);
 }

@@ -76,6 +76,7 @@ struct Job {
   const model::Trace* trace = nullptr;
   std::string out;
   viz::FigureFormat format = viz::FigureFormat::png;
+  std::shared_ptr<const viz::Figure> figure;  // built ahead (a single figure), else by the worker
 };
 
 // The format the output's extension names; any other extension is an error.
@@ -133,14 +134,16 @@ viz::Recipe recipe_from(const Args& args) {
 }
 
 // SL_RENDER_TIMING=1: one stderr line per phase (where the whole-process time goes).
+// The cpu column is the whole process's; two timers run side by side while a single figure's
+// context is made beside the loading (see cmd_render), each naming its thread.
 class PhaseTimer {
  public:
-  PhaseTimer() : on_(std::getenv("SL_RENDER_TIMING") != nullptr) {}
+  explicit PhaseTimer(const char* thread = "") : on_(std::getenv("SL_RENDER_TIMING") != nullptr), thread_(thread) {}
   void operator()(const char* what) {
     if (!on_) return;
     const auto now = std::chrono::steady_clock::now();
     const std::clock_t c = std::clock();
-    std::fprintf(stderr, "render timing: %-22s wall %7.1f ms  cpu %7.1f ms\n", what,
+    std::fprintf(stderr, "render timing: %s%-22s wall %7.1f ms  cpu %7.1f ms\n", thread_, what,
                  std::chrono::duration<double, std::milli>(now - t_last_).count(),
                  1000.0 * double(c - c_last_) / CLOCKS_PER_SEC);
     t_last_ = now;
@@ -149,6 +152,7 @@ class PhaseTimer {
 
  private:
   bool on_;
+  const char* thread_;
   std::chrono::steady_clock::time_point t_last_ = std::chrono::steady_clock::now();
   std::clock_t c_last_ = std::clock();
 };
@@ -332,42 +336,50 @@ void share_ranges(viz::FigureOptions& opt, const std::vector<Job>& jobs, const R
   if (!opt.beta_range && !bv.empty()) opt.beta_range = viz::ScalarRange{0, viz::percentile_range(bv, 0, 1).hi};
 }
 
+// The figure of one job: its scan loaded, the title expanded, the builder run.
+viz::Figure figure_of(const Job& j, const RenderInputs& in, const viz::Recipe& recipe, PhaseTimer& phase) {
+  model::Scene s = in.ds.keyframes[j.scene_index];
+  model::load_points(s);
+  phase("load_points");
+  viz::FigureOptions o = recipe.options;
+  if (!recipe.title_template.empty())
+    o.title = viz::expand_template(recipe.title_template, j.id, s.sample_token, j.qa ? j.qa->question : "",
+                                   viz::figure_kind_name(recipe.kind));
+  try {
+    viz::Figure fig = viz::build_figure(recipe.kind, s, j.qa, j.trace, o);
+    phase("build figure");
+    return fig;
+  } catch (const std::invalid_argument& e) {
+    throw std::runtime_error(j.id + ": " + e.what());
+  }
+}
+
 // Each worker owns a headless context (fonts and shaders built once per worker), made for its
 // first PNG: vector files need no GL. A worker encodes and writes each PNG on a thread beside it
 // while it loads and draws the next figure (one PNG in flight per worker; the PNG is ~40 % of a
 // batch figure's time). The first error stops every worker and is rethrown.
+// `premade`, when given, is the calling thread's context (made while the inputs were read); it
+// serves the one worker that runs on this thread.
 void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz::Recipe& recipe, int n_threads,
-                 PhaseTimer& phase) {
+                 PhaseTimer& phase, std::unique_ptr<viz::HeadlessRenderer> premade = nullptr) {
   const viz::FigureOptions& opt = recipe.options;
-  const std::string kind_name = viz::figure_kind_name(recipe.kind);
   std::atomic<size_t> next{0}, drawn{0};
   model::Progress progress("render", static_cast<int64_t>(jobs.size()), "figures",
                            jobs.size() > 1 && model::Progress::stderr_is_terminal());
   std::mutex err_mu;
   std::string first_error;
-  auto worker = [&]() {
+  auto worker = [&](std::unique_ptr<viz::HeadlessRenderer> r) {
     std::future<void> png;  // the previous figure's PNG, written while this one is drawn
     try {
-      std::unique_ptr<viz::HeadlessRenderer> r;
       for (size_t i; (i = next.fetch_add(1)) < jobs.size();) {
         {
           std::lock_guard<std::mutex> lk(err_mu);
           if (!first_error.empty()) return;
         }
         const Job& j = jobs[i];
-        model::Scene s = in.ds.keyframes[j.scene_index];
-        model::load_points(s);
-        phase("load_points");
-        viz::FigureOptions o = opt;
-        if (!recipe.title_template.empty())
-          o.title = viz::expand_template(recipe.title_template, j.id, s.sample_token, j.qa ? j.qa->question : "", kind_name);
-        viz::Figure fig;
-        try {
-          fig = viz::build_figure(recipe.kind, s, j.qa, j.trace, o);
-        } catch (const std::invalid_argument& e) {
-          throw std::runtime_error(j.id + ": " + e.what());
-        }
-        phase("build figure");
+        std::shared_ptr<const viz::Figure> built = j.figure;
+        if (!built) built = std::make_shared<const viz::Figure>(figure_of(j, in, recipe, phase));
+        const viz::Figure& fig = *built;
         if (j.format != viz::FigureFormat::png) {
           viz::write_vector_figure(j.out, fig, j.format);
           phase("write vector figure");
@@ -396,10 +408,10 @@ void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz
     }
   };
   if (n_threads <= 1) {
-    worker();
+    worker(std::move(premade));
   } else {
     std::vector<std::thread> pool;
-    for (int k = 0; k < n_threads; ++k) pool.emplace_back(worker);
+    for (int k = 0; k < n_threads; ++k) pool.emplace_back(worker, nullptr);
     for (auto& t : pool) t.join();
   }
   progress.finish();
@@ -427,23 +439,48 @@ int cmd_render(int argc, char** argv) {
 
   PhaseTimer phase;
   phase("process start");
+  // The inputs are read, the jobs made and their outputs checked on a second thread, and a
+  // single figure built there too. For a single PNG this thread meanwhile makes the OSMesa
+  // context and the renderer, the larger part of a one-figure run. The loading's errors are
+  // reported first, as if the two had run in turn; the context's (no OSMesa) only when the
+  // inputs were good.
   RenderInputs in;
-  load_inputs(args, in, phase);
-  std::vector<Job> jobs = make_jobs(args, in, batch);
-  shard_jobs(args, recipe, jobs);
+  std::vector<Job> jobs;
+  const int width = recipe.options.width, height = recipe.options.height;  // share_ranges writes the options
+  auto prepare = std::async(std::launch::async, [&] {
+    PhaseTimer load_phase("[inputs] ");
+    load_inputs(args, in, load_phase);
+    jobs = make_jobs(args, in, batch);
+    shard_jobs(args, recipe, jobs);
+    if (jobs.empty()) return;
+    compute_traces(args, in, jobs);
+    name_outputs(jobs, in, recipe, out, batch);
+    check_render_outputs(args, in, jobs);
+    if (recipe.normalisation == viz::Normalisation::shared) share_ranges(recipe.options, jobs, in);
+    load_phase("jobs ready");
+    if (!batch) jobs[0].figure = std::make_shared<const viz::Figure>(figure_of(jobs[0], in, recipe, load_phase));
+  });
+  std::unique_ptr<viz::HeadlessRenderer> context;
+  std::exception_ptr context_error;
+  if (!batch && format_of(out, "--out") == viz::FigureFormat::png) {
+    try {
+      context = std::make_unique<viz::HeadlessRenderer>(width, height);
+    } catch (...) {
+      context_error = std::current_exception();
+    }
+    phase("context + renderer");
+  }
+  prepare.get();  // rethrows the loading's error
   if (jobs.empty()) {  // more shards than scans: this one has nothing to draw
     std::fprintf(stderr, "shard %s: no scans of the list fall in this shard; nothing to render\n",
                  args.required("shard").c_str());
     return 0;
   }
-  compute_traces(args, in, jobs);
-  name_outputs(jobs, in, recipe, out, batch);
-  check_render_outputs(args, in, jobs);
-  if (recipe.normalisation == viz::Normalisation::shared) share_ranges(recipe.options, jobs, in);
+  if (context_error) std::rethrow_exception(context_error);
 
   const auto t0 = std::chrono::steady_clock::now();
   const int n_threads = std::min<int>(jobs_n, int(jobs.size()));
-  render_jobs(jobs, in, recipe, n_threads, phase);
+  render_jobs(jobs, in, recipe, n_threads, phase, std::move(context));
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (batch)
     std::fprintf(stderr, "wrote %zu %s figures to %s in %.2f s (%d jobs)\n", jobs.size(),
