@@ -10,6 +10,7 @@
 #include "app/cli/net_bridge.h"
 #include "model/io/module_loader.h"
 #include "model/net/inference.h"
+#include "model/net/tensor_cache.h"
 
 namespace {
 
@@ -38,6 +39,7 @@ SL_MODULE_EXPORT int sl_net_command(const char* name, int argc, char** argv, app
                                    {"serve", app::cmd_serve}};
   int rc = 1;
   guarded(err, [&] {
+    model::tensor_cache::install();  // flat memory over a long eval or training run
     for (const auto& e : kEntries)
       if (!std::strcmp(name, e.name)) {
         rc = e.run(argc, argv);
@@ -52,6 +54,7 @@ SL_MODULE_EXPORT void sl_net_traces(const char* checkpoint, const model::Dataset
                                     const std::vector<app::NetTraceJob>* jobs, std::vector<model::Trace>* out,
                                     app::NetError* err) {
   guarded(err, [&] {
+    model::tensor_cache::install();
     std::string ck = checkpoint;
     if (ck == "default") ck = model::default_checkpoint_path();
     model::InferenceSession session = model::InferenceSession::load(ck);

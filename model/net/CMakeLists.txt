@@ -13,7 +13,7 @@ add_library(sl_net STATIC
   config.cpp tokenizer.cpp serialization.cpp voxel_grid.cpp
   patch_attention.cpp encoder.cpp lm.cpp prl.cpp spatial_lm.cpp
   examples.cpp checkpoint_format.cpp checkpoint.cpp losses.cpp train_util.cpp trainer.cpp pretrain.cpp
-  inference.cpp evaluator.cpp augment.cpp ${SL_BUILD_INFO})
+  inference.cpp evaluator.cpp augment.cpp tensor_cache.cpp ${SL_BUILD_INFO})
 add_dependencies(sl_net sl_build_info)
 target_include_directories(sl_net PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(sl_net PUBLIC sl_model PRIVATE ${TORCH_LIBRARIES} nlohmann_json::nlohmann_json)
@@ -23,4 +23,4 @@ sl_warnings(sl_net)
 target_precompile_headers(sl_net PRIVATE <torch/torch.h>)
 # Loading the (large) precompiled header costs more than the torch-free files themselves.
 set_source_files_properties(config.cpp checkpoint_format.cpp tokenizer.cpp serialization.cpp voxel_grid.cpp examples.cpp train_util.cpp
-  evaluator.cpp augment.cpp ${SL_BUILD_INFO} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+  evaluator.cpp augment.cpp tensor_cache.cpp ${SL_BUILD_INFO} PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
