@@ -164,9 +164,11 @@ struct GlRenderer::Impl {
   PanelPainter painter;
   GLuint list_prog = 0;
   GLint u_fb = -1, u_atlas = -1, u_splat = -1;
-  GLuint splat_tex = 0;
+  SplatCopy splat_copy;
+  GLuint splat_tex = 0, splat_fbo = 0;
   int splat_w = 0, splat_h = 0;
   std::vector<uint32_t> splat_acc;  // RGBA8 of the plot area: background, then points over it
+  GLint target_fb = 0;              // the framebuffer being drawn (for the splat blit)
   GLuint list_vao = 0, list_vbo = 0, list_ibo = 0, quad_ibo = 0;
   GLuint atlas_tex = 0;
   int atlas_generation = -1;
@@ -175,7 +177,8 @@ struct GlRenderer::Impl {
   std::vector<ImDrawVert> quads;
   int fb_w = 0, fb_h = 0;
 
-  explicit Impl(const RendererOptions& o) : fonts(o.font_path.empty() ? default_font_path() : o.font_path) {}
+  explicit Impl(const RendererOptions& o)
+      : fonts(o.font_path.empty() ? default_font_path() : o.font_path), splat_copy(o.splat_copy) {}
 
   void upload_atlas() {
     if (atlas_generation == fonts.generation()) return;
@@ -265,10 +268,9 @@ struct GlRenderer::Impl {
     scissor(L.plot);
   }
 
-  // The plot background with every small-point layer splatted over it, drawn as one opaque
-  // quad whose pixels map one to one onto the layer's texels (nearest), or a plain clear.
-  // Not glBlitFramebuffer: llvmpipe blits with a shader of its own, compiled on first use
-  // (~18 ms of a one-figure run).
+  // The plot background with every small-point layer splatted over it, or a plain clear.
+  // The layer is copied in by a same-size blit or drawn as one opaque quad whose pixels map
+  // one to one onto its texels (nearest): see SplatCopy.
   void draw_plot_base(const Panel& p, const PanelLayout& L) {
     const Rgba bg = p.plot_background;
     bool any = false;
@@ -299,6 +301,10 @@ struct GlRenderer::Impl {
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, splat_w, splat_h, 0, GL_RGBA, GL_UNSIGNED_BYTE, splat_acc.data());
     glActiveTexture(GL_TEXTURE0);
+    if (splat_copy == SplatCopy::blit) {
+      blit_splat_layer(L);
+      return;
+    }
     // The scissor's pixels (scissor(L.plot)): x from GLint(plot.x), rows counted from the
     // bottom from GLint(fb_h - plot bottom), in the y-down pixels of the vertex shader. The
     // texture's first row is the plot's bottom one (v = 0); uv.x is shifted by -10.
@@ -314,6 +320,18 @@ struct GlRenderer::Impl {
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, quad_ibo);
     glDrawElements(GL_TRIANGLES, 6, GL_UNSIGNED_SHORT, nullptr);
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, list_ibo);
+  }
+
+  void blit_splat_layer(const PanelLayout& L) {
+    if (!splat_fbo) glGenFramebuffers(1, &splat_fbo);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(splat_fbo));
+    glFramebufferTexture2D(GL_READ_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, splat_tex, 0);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, GLuint(target_fb));
+    glDisable(GL_SCISSOR_TEST);
+    const GLint dx = GLint(L.plot.x), dy = GLint(fb_h - (L.plot.y + L.plot.h));
+    glBlitFramebuffer(0, 0, splat_w, splat_h, dx, dy, dx + splat_w, dy + splat_h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glEnable(GL_SCISSOR_TEST);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, GLuint(target_fb));
   }
 
   // Large points (tokens, N_ref; > kSplatMax px or sized per point): quads with a round,
@@ -360,6 +378,7 @@ struct GlRenderer::Impl {
   void begin(int w, int h) {
     fb_w = w;
     fb_h = h;
+    glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target_fb);
     glViewport(0, 0, w, h);
     glEnable(GL_BLEND);
     glBlendEquation(GL_FUNC_ADD);
@@ -460,6 +479,7 @@ GlRenderer::~GlRenderer() {
   glDeleteBuffers(3, bufs);
   if (I.atlas_tex) glDeleteTextures(1, &I.atlas_tex);
   if (I.splat_tex) glDeleteTextures(1, &I.splat_tex);
+  if (I.splat_fbo) glDeleteFramebuffers(1, &I.splat_fbo);
   if (I.target_tex) glDeleteTextures(1, &I.target_tex);
   if (I.target_fbo) glDeleteFramebuffers(1, &I.target_fbo);
 }

@@ -19,8 +19,15 @@ namespace viz {
 
 class FontSet;
 
+// How the plot's splat layer (the scan's small points, splatted on the CPU) reaches the
+// framebuffer. `blit` is the cheaper per frame (a window drawing many frames); `quad` draws it
+// with the figure program and so compiles no extra shader: llvmpipe compiles one for its
+// blits on first use, ~18 ms of a one-figure process. Both give the same pixels.
+enum class SplatCopy { blit, quad };
+
 struct RendererOptions {
   std::string font_path;  // "" = default_font_path()
+  SplatCopy splat_copy = SplatCopy::blit;
 };
 
 class GlRenderer {

@@ -5,8 +5,17 @@
 
 namespace viz {
 
+namespace {
+// Figures are drawn by short processes, often one figure each: no blit shader to compile.
+RendererOptions headless_options() {
+  RendererOptions o;
+  o.splat_copy = SplatCopy::quad;
+  return o;
+}
+}  // namespace
+
 HeadlessRenderer::HeadlessRenderer(int width, int height)
-    : ctx_(new HeadlessContext(width, height)), renderer_(new GlRenderer()) {}
+    : ctx_(new HeadlessContext(width, height)), renderer_(new GlRenderer(headless_options())) {}
 
 HeadlessRenderer::~HeadlessRenderer() {
   renderer_.reset();  // GL objects go while the context is still current
