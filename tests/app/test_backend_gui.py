@@ -119,7 +119,14 @@ def run_case(a, fx, env, tmp, name, timeout_s, expect):
                        stdout=subprocess.DEVNULL, timeout=30)
         canvas = items()["canvas"]
         crect = (canvas["x"], canvas["y"], canvas["w"], canvas["h"])
-        points_before = shot("0_ready.png").count(crect, viridis_dark, step=2)
+        # The UI map names a frame before it is on screen: wait until the scan is.
+        before = [0]
+
+        def scan_drawn():
+            before[0] = shot("0_ready.png").count(crect, viridis_dark, step=2)
+            return before[0] > 100
+        wait_for(scan_drawn, 30, "the scan on the canvas")
+        points_before = before[0]
 
         # 2. Run; while the answer is awaited, the window takes a key.
         click("run_live")
