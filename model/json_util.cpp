@@ -7,9 +7,20 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <stdexcept>
 
 namespace model {
+
+std::string read_text_file(const std::string& path) {
+  if (const std::string p = input_problem(path); !p.empty()) throw std::runtime_error(p);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
+  std::ostringstream text;
+  text << in.rdbuf();  // an empty file sets text's failbit, which is no error
+  if (in.bad()) throw std::runtime_error(path + ": read error");
+  return text.str();
+}
 
 std::vector<std::string> read_lines(const std::string& path) {
   if (const std::string p = input_problem(path); !p.empty()) throw std::runtime_error(p);

@@ -156,20 +156,29 @@ QaRecord qa_from_json_line(const std::string& line, const std::string& where) {
   return r;
 }
 
-std::vector<QaRecord> read_qa_jsonl(const std::string& path) {
-  std::vector<QaRecord> out;
-  std::unordered_map<std::string, size_t> line_of;  // id -> line, so a repeated id is named with both
-  auto lines = read_lines(path);
-  for (size_t i = 0; i < lines.size(); ++i) {
-    if (lines[i].find_first_not_of(" \t\r") == std::string::npos) continue;
-    const std::string where = path + ":" + std::to_string(i + 1);
-    out.push_back(qa_from_json_line(lines[i], where));
-    const auto [it, fresh] = line_of.emplace(out.back().id, i + 1);
+QaFile read_qa_file(const std::string& path) {
+  QaFile f;
+  f.path = path;
+  f.bytes = read_text_file(path);
+  std::unordered_map<std::string, int> line_of;  // id -> line, so a repeated id is named with both
+  size_t begin = 0;
+  for (int line_no = 1; begin < f.bytes.size(); ++line_no) {
+    size_t end = f.bytes.find('\n', begin);
+    if (end == std::string::npos) end = f.bytes.size();
+    const std::string line = f.bytes.substr(begin, end - begin);
+    begin = end + 1;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = path + ":" + std::to_string(line_no);
+    f.records.push_back(qa_from_json_line(line, where));
+    f.lines.push_back(line_no);
+    const auto [it, fresh] = line_of.emplace(f.records.back().id, line_no);
     if (!fresh)
       bad(where, "id", "a unique id, but '" + it->first + "' is already at line " + std::to_string(it->second));
   }
-  return out;
+  return f;
 }
+
+std::vector<QaRecord> read_qa_jsonl(const std::string& path) { return read_qa_file(path).records; }
 
 std::string qa_jsonl_text(const std::vector<QaRecord>& records) {
   std::string content;

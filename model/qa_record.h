@@ -41,7 +41,19 @@ struct QaRecord {
 std::string to_json_line(const QaRecord& r);
 // Parses one line; throws std::runtime_error naming `where` (e.g. "qa.jsonl:12") and the field.
 QaRecord qa_from_json_line(const std::string& line, const std::string& where);
-// Reads a whole file; throws naming the file and line of the first bad record.
+// A QA file read once: its bytes (what an annotation journal is tied to) and its records, each
+// with the line it came from. The studio's records and its label store come from one of these,
+// so they cannot see two versions of a file that changes while it is opened.
+struct QaFile {
+  std::string path;
+  std::string bytes;
+  std::vector<QaRecord> records;
+  std::vector<int> lines;  // 1-based line of records[i]
+};
+// Reads and parses a whole file; throws naming the file and line of the first bad record, or
+// of an id that appears twice.
+QaFile read_qa_file(const std::string& path);
+// read_qa_file(path).records.
 std::vector<QaRecord> read_qa_jsonl(const std::string& path);
 // The JSONL text of `records`, one line each.
 std::string qa_jsonl_text(const std::vector<QaRecord>& records);

@@ -10,7 +10,11 @@
 namespace app {
 
 std::unique_ptr<AnnotationBridge> AnnotationBridge::open(const std::string& qa_path, std::string* restored) {
-  std::unique_ptr<AnnotationBridge> bridge(new AnnotationBridge(std::make_unique<AnnotationStore>(qa_path)));
+  return open(model::read_qa_file(qa_path), restored);
+}
+
+std::unique_ptr<AnnotationBridge> AnnotationBridge::open(const model::QaFile& file, std::string* restored) {
+  std::unique_ptr<AnnotationBridge> bridge(new AnnotationBridge(std::make_unique<AnnotationStore>(file)));
   if (restored) {
     const AnnotationStore& st = *bridge->store_;
     *restored = st.replayed() > 0 ? "restored " + std::to_string(st.replayed()) + " journaled changes from " +

@@ -23,6 +23,8 @@ class AnnotationBridge {
   // `restored` receives a line such as "restored 3 journaled changes from qa.jsonl.journal".
   // Throws std::runtime_error naming the file (a journal another studio holds, a damaged one).
   static std::unique_ptr<AnnotationBridge> open(const std::string& qa_path, std::string* restored);
+  // The same over a QA file already read (the studio's records come from the same read).
+  static std::unique_ptr<AnnotationBridge> open(const model::QaFile& file, std::string* restored);
   ~AnnotationBridge();
 
   std::string journal_path() const;

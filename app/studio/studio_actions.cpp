@@ -142,10 +142,11 @@ bool open_qa_action(AppState& s, const std::string& path) {
   return open_file(
       s, RecentKind::qa, path,
       [&] {
-        open_qa(s.data, path);
+        const model::QaFile file = model::read_qa_file(path);  // one read for the records and the labels
+        open_qa(s.data, file);
         s.labels_readonly.clear();
         try {
-          s.labels = AnnotationBridge::open(path, &restored);
+          s.labels = AnnotationBridge::open(file, &restored);
         } catch (const JournalError& e) {  // browse without edits rather than not at all
           s.labels.reset();
           s.labels_readonly = e.what();

@@ -29,17 +29,12 @@ void open_dataroot(StudioData& d, const std::string& dataroot, const std::string
   d.mismatch = dataroot_mismatch(d);
 }
 
-void open_qa(StudioData& d, const std::string& path) {
-  std::vector<model::QaRecord> records = model::read_qa_jsonl(path);
-  std::unordered_map<std::string, size_t> by_id;
-  for (size_t i = 0; i < records.size(); ++i) {
-    if (!by_id.emplace(records[i].id, i).second)
-      throw std::runtime_error(path + ": record " + std::to_string(i + 1) + ": field 'id': expected a unique id, '" +
-                               records[i].id + "' appears twice");
-  }
-  d.records = std::move(records);
+void open_qa(StudioData& d, const model::QaFile& file) {
+  std::unordered_map<std::string, size_t> by_id;  // read_qa_file has refused repeated ids
+  for (size_t i = 0; i < file.records.size(); ++i) by_id.emplace(file.records[i].id, i);
+  d.records = file.records;
   d.record_by_id = std::move(by_id);
-  d.qa_path = path;
+  d.qa_path = file.path;
   d.mismatch = dataroot_mismatch(d);
 }
 

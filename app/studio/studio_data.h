@@ -70,7 +70,8 @@ struct StudioData {
 // Each open_* throws std::runtime_error / model::DataError naming the file and what is wrong;
 // the previous contents stay when it throws.
 void open_dataroot(StudioData& d, const std::string& dataroot, const std::string& version = "");
-void open_qa(StudioData& d, const std::string& path);
+// The records of a QA file read once (model::read_qa_file); the label store opens the same read.
+void open_qa(StudioData& d, const model::QaFile& file);
 // A regular file is indexed (its summaries cached in `cache_dir`, "" = no cache); anything else
 // (a FIFO) is read whole.
 void open_traces(TraceSet& set, const std::string& path, const std::string& cache_dir);

@@ -22,7 +22,7 @@ app::AppState& state() {
   const char* traces = std::getenv("SL_BENCH_TRACES");
   if (qa && traces) {
     if (const char* d = std::getenv("SL_BENCH_DATAROOT")) app::open_dataroot(s.data, d);
-    app::open_qa(s.data, qa);
+    app::open_qa(s.data, model::read_qa_file(qa));
     app::open_traces(s.sides[0].traces, traces, "");
   } else {
     std::mt19937 rng(5);

@@ -1,8 +1,6 @@
 #include "app/studio/annotation/annotation_store.h"
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 
 #include "app/studio/annotation/checksums.h"
@@ -12,15 +10,6 @@ namespace app {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open the QA file");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw std::runtime_error(path + ": cannot read the QA file");
-  return ss.str();
-}
 
 bool same_file(const std::string& a, const std::string& b) {
   std::error_code ec;
@@ -36,20 +25,20 @@ std::string AnnotationStore::journal_path_for(const std::string& qa_path) {
   return (ec ? qa_path : real.string()) + ".journal";
 }
 
-AnnotationStore::AnnotationStore(const std::string& qa_path) : qa_path_(qa_path) {
-  // The records and the hash come from the same bytes, so the journal is tied to what we parsed.
-  const std::string bytes = read_bytes(qa_path);
-  std::istringstream lines(bytes);
-  std::string line;
-  for (int line_no = 1; std::getline(lines, line); ++line_no) {
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::string where = qa_path + ":" + std::to_string(line_no);
+AnnotationStore::AnnotationStore(const std::string& qa_path) : AnnotationStore(model::read_qa_file(qa_path)) {}
+
+AnnotationStore::AnnotationStore(const model::QaFile& file) : qa_path_(file.path) {
+  // The records and the hash come from the same bytes, so the journal is tied to what we parsed
+  // (read_qa_file has refused a repeated id: the journal addresses records by id).
+  const std::string& qa_path = file.path;
+  const std::string& bytes = file.bytes;
+  source_.reserve(file.records.size());
+  for (size_t i = 0; i < file.records.size(); ++i) {
+    const std::string where = qa_path + ":" + std::to_string(file.lines.at(i));
     RecordState s;
-    s.record = model::qa_from_json_line(line, where);
+    s.record = file.records[i];
     s.label = take_label_fields(s.record, where);
-    if (!by_id_.emplace(s.record.id, source_.size()).second)
-      throw std::runtime_error(where + ": field 'id': '" + s.record.id +
-                               "' appears twice; the annotation journal addresses records by id");
+    by_id_.emplace(s.record.id, source_.size());
     source_.push_back(std::move(s));
   }
   states_ = source_;

@@ -29,6 +29,8 @@ class AnnotationStore {
   // when the journal belongs to another QA file, is damaged before its last line, or is in use;
   // std::runtime_error for an unreadable QA file.
   explicit AnnotationStore(const std::string& qa_path);
+  // The same over a QA file already read (model::read_qa_file): its records are not parsed again.
+  explicit AnnotationStore(const model::QaFile& file);
 
   // Beside the QA file's canonical path (links resolved), so that every name of one QA file
   // shares one journal and its lock.

@@ -261,6 +261,42 @@ TEST_F(StoreTest, DuplicateIdsAreRefused) {
   EXPECT_THROW(AnnotationStore{dup}, std::runtime_error);
 }
 
+TEST_F(StoreTest, AStoreOverAFileAlreadyReadUsesThatReadNotTheFileAsItIsNow) {
+  // The studio reads the QA file once for its records and its labels. A file that changes
+  // after that read does not reach the store: the journal is tied to the bytes that were read.
+  const model::QaFile file = model::read_qa_file(qa);
+  std::string changed = qa_bytes.substr(0, qa_bytes.find('\n') + 1);  // one record left
+  write_text(qa, changed);
+  {
+    AnnotationStore s(file);
+    EXPECT_EQ(s.size(), 5u);
+    EXPECT_NE(read_text(s.journal_path()).find(sha256_hex(qa_bytes)), std::string::npos);
+    EXPECT_EQ(s.set_label(single, LabelStatus::verified, ""), 1);
+  }
+  // Opened from the file as it is now, the journal belongs to the earlier bytes: refused.
+  EXPECT_THROW(AnnotationStore{qa}, JournalError);
+  write_text(qa, qa_bytes);
+  AnnotationStore again(qa);
+  EXPECT_EQ(again.replayed(), 1);
+  EXPECT_EQ(again.label(single).status, LabelStatus::verified);
+}
+
+TEST_F(StoreTest, LabelFieldErrorsNameTheLineTheRecordIsOn) {
+  std::string bad = dir.file("bad.jsonl");
+  std::string first = qa_bytes.substr(0, qa_bytes.find('\n') + 1);
+  std::string second = qa_bytes.substr(first.size(), qa_bytes.find('\n', first.size()) + 1 - first.size());
+  const auto brace = second.rfind('}');
+  second.insert(brace, ",\"label_status\":\"maybe\"");
+  write_text(bad, first + "\n\n" + second);  // two blank lines: the record is on line 4
+  try {
+    AnnotationStore s(bad);
+    FAIL() << "a label_status outside the five statuses is refused";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(bad + ":4"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("label_status"), std::string::npos) << e.what();
+  }
+}
+
 TEST_F(StoreTest, ExportCarriesLabelsAndCorrections) {
   AnnotationStore s(qa);
   s.set_label(single, LabelStatus::wrong, "wrong bus");
