@@ -7,8 +7,9 @@
 // simulated scans peaked at ~1 GB although less than 2 MB was in use at exit. Blocks of at
 // least kMinBytes are instead mapped with mmap, rounded up to a size class (quarter-octave
 // steps: at most 25 % unused), and kept after their tensor is freed for the next tensor of the
-// same class. Idle blocks beyond the cap are unmapped. Smaller tensors go to libtorch's default
-// allocator, as before.
+// same class or of one up to 1.5x smaller. A block left unused for 4096 mapped allocations (a
+// few dozen scans) is unmapped, and so is one that would take the idle blocks past the cap.
+// Smaller tensors come from posix_memalign, 64-byte aligned as libtorch's own allocator does.
 //
 // Installed by the `spatiallidar` commands that run the network (app/cli/net_module.cpp).
 // Tensors allocated before install keep their own deleter and are freed correctly.
@@ -29,7 +30,7 @@ struct TensorCacheStats {
 
 namespace tensor_cache {
 
-constexpr size_t kMinBytes = size_t(64) << 10;  // smaller: libtorch's default allocator
+constexpr size_t kMinBytes = size_t(64) << 10;  // smaller tensors: posix_memalign
 
 // Makes the cache libtorch's CPU allocator (idempotent). `idle_cap_bytes` bounds the idle
 // blocks kept; 0 keeps the current cap (initially 1 GiB).
