@@ -22,14 +22,21 @@ std::string read_text_file(const std::string& path) {
   return text.str();
 }
 
+std::vector<std::string_view> split_lines(std::string_view text) {
+  std::vector<std::string_view> lines;
+  for (size_t begin = 0; begin < text.size();) {
+    size_t end = text.find('\n', begin);
+    if (end == std::string_view::npos) end = text.size();
+    lines.push_back(text.substr(begin, end - begin));
+    begin = end + 1;
+  }
+  return lines;
+}
+
 std::vector<std::string> read_lines(const std::string& path) {
-  if (const std::string p = input_problem(path); !p.empty()) throw std::runtime_error(p);
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
+  const std::string text = read_text_file(path);
   std::vector<std::string> lines;
-  std::string line;
-  while (std::getline(in, line)) lines.push_back(std::move(line));
-  if (in.bad()) throw std::runtime_error(path + ": read error");
+  for (std::string_view l : split_lines(text)) lines.emplace_back(l);
   return lines;
 }
 

@@ -161,12 +161,9 @@ QaFile read_qa_file(const std::string& path) {
   f.path = path;
   f.bytes = read_text_file(path);
   std::unordered_map<std::string, int> line_of;  // id -> line, so a repeated id is named with both
-  size_t begin = 0;
-  for (int line_no = 1; begin < f.bytes.size(); ++line_no) {
-    size_t end = f.bytes.find('\n', begin);
-    if (end == std::string::npos) end = f.bytes.size();
-    const std::string line = f.bytes.substr(begin, end - begin);
-    begin = end + 1;
+  const std::vector<std::string_view> lines = split_lines(f.bytes);
+  for (int line_no = 1; line_no <= int(lines.size()); ++line_no) {
+    const std::string line(lines[size_t(line_no) - 1]);
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::string where = path + ":" + std::to_string(line_no);
     f.records.push_back(qa_from_json_line(line, where));

@@ -433,7 +433,8 @@ int cmd_render(int argc, char** argv) {
   if (args.has("id") && !args.has("qa")) throw UsageError("--id needs --qa FILE");
   const bool batch = args.has("ids");
   const std::string out = args.required("out");
-  if (!batch) format_of(out, "--out");  // before any data is read
+  // A single figure's format, before any data is read (an unknown extension is refused here).
+  const bool single_png = !batch && format_of(out, "--out") == viz::FigureFormat::png;
   viz::Recipe recipe = recipe_from(args);
   const int jobs_n = int(std::clamp(args.get_int("jobs", 1), 1L, 64L));
 
@@ -462,7 +463,7 @@ int cmd_render(int argc, char** argv) {
   });
   std::unique_ptr<viz::HeadlessRenderer> context;
   std::exception_ptr context_error;
-  if (!batch && format_of(out, "--out") == viz::FigureFormat::png) {
+  if (single_png) {
     try {
       context = std::make_unique<viz::HeadlessRenderer>(width, height);
     } catch (...) {
