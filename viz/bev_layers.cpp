@@ -8,6 +8,7 @@
 #include <set>
 
 #include "model/analysis/query_metrics.h"
+#include "model/record_index.h"
 
 namespace viz {
 
@@ -172,19 +173,11 @@ Rgba role_color(const std::string& role) {
   return {0, 0, 0, 255};
 }
 
-const model::Box* find_box(const model::Scene& s, const model::QaObject& obj) {
-  for (const auto& b : s.boxes)
-    if (!obj.annotation_token.empty() && b.token == obj.annotation_token) return &b;
-  for (const auto& b : s.boxes)
-    if (std::hypot(b.x - obj.xy[0], b.y - obj.xy[1]) < 1e-3) return &b;
-  return nullptr;
-}
-
 void add_role_boxes(Panel& p, const model::Scene& s, const model::QaRecord& qa, const LayerStyle& st) {
   auto highlight = [&](const std::optional<model::QaObject>& o, const std::string& role) {
     if (!o) return;
     const Rgba c = role_color(role);
-    if (const model::Box* b = find_box(s, *o)) {
+    if (const model::Box* b = model::find_box(s, *o)) {
       BoxGlyph g = box_glyph(*b);
       g.edge = c;
       g.fill = with_alpha(c, 50);
@@ -204,7 +197,7 @@ void add_role_boxes(Panel& p, const model::Scene& s, const model::QaRecord& qa, 
 
 void add_target_box(Panel& p, const model::Scene& s, const model::QaRecord* qa, const LayerStyle& st) {
   if (!qa || !qa->target) return;
-  const model::Box* b = find_box(s, *qa->target);
+  const model::Box* b = model::find_box(s, *qa->target);
   if (!b) return;
   BoxGlyph g = box_glyph(*b);
   g.edge = role_color("target");

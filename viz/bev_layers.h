@@ -61,9 +61,6 @@ void add_ego(Panel& p, const LayerStyle& st);
 
 // ---- the QA record
 Rgba role_color(const std::string& role);  // reference, intermediate, target, prediction
-// The box of `obj`: by annotation token, else the box centred on the object's centre (KITTI
-// ids, hand-built records).
-const model::Box* find_box(const model::Scene& s, const model::QaObject& obj);
 // Reference / intermediate / target as thick role-coloured, labelled boxes (a square marker
 // where the scene has no box), with legend entries.
 void add_role_boxes(Panel& p, const model::Scene& s, const model::QaRecord& qa, const LayerStyle& st);

@@ -26,6 +26,7 @@
 #include "model/progress.h"
 #include "model/qa/generator.h"
 #include "model/qa_record.h"
+#include "model/record_index.h"
 #include "model/trace.h"
 #include "viz/bev_layers.h"
 #include "viz/figure_builders.h"
@@ -157,23 +158,26 @@ class PhaseTimer {
   std::clock_t c_last_ = std::clock();
 };
 
-// The dataset, the QA records and the traces a render draws from, with their indexes.
+// The dataset, the QA records and the traces a render draws from, and their index. Held in
+// place (the index refers to these vectors).
 struct RenderInputs {
+  RenderInputs() = default;
+  RenderInputs(const RenderInputs&) = delete;
+  RenderInputs& operator=(const RenderInputs&) = delete;
+
   std::string dataroot, qa_path, traces_path;
   model::Dataset ds;
-  std::map<std::string, size_t> by_token;
   std::vector<model::QaRecord> records;
-  std::map<std::string, const model::QaRecord*> by_id;
   std::vector<model::Trace> traces;
-  std::map<std::string, const model::Trace*> trace_of;
+  model::RecordIndex index;
   std::vector<model::Trace> computed;  // traces of --checkpoint, one per job
 
   size_t scene_of(const std::string& token, const std::string& where) const {
-    auto it = by_token.find(token);
-    if (it == by_token.end())
+    const auto i = index.scene_index(token);
+    if (!i)
       throw model::DataError(where + ": sample token '" + token + "' is not a keyframe of " + dataroot + " (" +
                              std::to_string(ds.keyframes.size()) + " keyframes)");
-    return it->second;
+    return *i;
   }
 };
 
@@ -183,17 +187,15 @@ void load_inputs(const Args& args, RenderInputs& in, PhaseTimer& phase) {
   in.ds = model::load_dataset(lo);
   if (in.ds.keyframes.empty()) throw model::DataError(lo.dataroot + ": no keyframes to draw");
   phase("load_dataset");
-  for (size_t i = 0; i < in.ds.keyframes.size(); ++i) in.by_token[in.ds.keyframes[i].sample_token] = i;
   if (args.has("qa")) {
     in.qa_path = args.required("qa");
     in.records = model::read_qa_jsonl(in.qa_path);
-    for (const auto& r : in.records) in.by_id[r.id] = &r;
   }
   if (args.has("traces")) {
     in.traces_path = args.required("traces");
     in.traces = model::read_traces_jsonl(in.traces_path);
-    for (const auto& t : in.traces) in.trace_of[t.qa_id] = &t;
   }
+  in.index = model::RecordIndex(in.ds.keyframes, in.records, &in.traces);
 }
 
 // One job per id of --ids, or the one figure of --id / --sample.
@@ -203,18 +205,16 @@ std::vector<Job> make_jobs(const Args& args, const RenderInputs& in, bool batch)
     Job j;
     j.id = id;
     if (!in.qa_path.empty()) {
-      auto it = in.by_id.find(id);
-      if (it == in.by_id.end())
+      j.qa = in.index.record(id);
+      if (!j.qa)
         throw model::DataError(where + ": id '" + id + "' is not in " + in.qa_path + " (" +
                                std::to_string(in.records.size()) + " records)");
-      j.qa = it->second;
       j.scene_index = in.scene_of(j.qa->sample_token, where);
       if (!in.traces_path.empty()) {
-        auto t = in.trace_of.find(id);
-        if (t == in.trace_of.end())
+        j.trace = in.index.trace(id);
+        if (!j.trace)
           throw model::DataError(in.traces_path + ": no trace for id '" + id + "' (" + std::to_string(in.traces.size()) +
                                  " traces)");
-        j.trace = t->second;
       }
     } else {
       j.scene_index = in.scene_of(id, where);

@@ -11,15 +11,19 @@
 
 namespace app {
 
+void StudioData::reindex() {
+  static const std::vector<model::Scene> kNoKeyframes;
+  index = model::RecordIndex(dataset ? dataset->keyframes : kNoKeyframes, records);
+}
+
 void open_dataroot(StudioData& d, const std::string& dataroot, const std::string& version) {
   model::LoadOptions opt;
   opt.dataroot = dataroot;
   opt.version = version;
   bool cached = false;
   model::Dataset ds = model::load_dataset_cached(opt, d.cache_dir, &cached);
-  d.keyframe_by_token.clear();
-  for (size_t i = 0; i < ds.keyframes.size(); ++i) d.keyframe_by_token[ds.keyframes[i].sample_token] = i;
   d.dataset = std::move(ds);
+  d.reindex();
   d.dataset_from_cache = cached;
   d.dataroot = dataroot;
   d.version = version;
@@ -30,10 +34,8 @@ void open_dataroot(StudioData& d, const std::string& dataroot, const std::string
 }
 
 void open_qa(StudioData& d, const model::QaFile& file) {
-  std::unordered_map<std::string, size_t> by_id;  // read_qa_file has refused repeated ids
-  for (size_t i = 0; i < file.records.size(); ++i) by_id.emplace(file.records[i].id, i);
   d.records = file.records;
-  d.record_by_id = std::move(by_id);
+  d.reindex();
   d.qa_path = file.path;
   d.mismatch = dataroot_mismatch(d);
 }
@@ -121,7 +123,7 @@ std::string dataroot_mismatch(const StudioData& d) {
   size_t matched = 0;
   std::map<std::string, int> splits, datasets;  // of the records without a keyframe here
   for (const auto& r : d.records) {
-    if (d.keyframe_by_token.count(r.sample_token)) {
+    if (d.index.scene_of(r)) {
       ++matched;
     } else {
       ++splits[r.split.empty() ? "(none)" : r.split];
@@ -143,9 +145,7 @@ std::string dataroot_mismatch(const StudioData& d) {
 }
 
 const model::Scene* find_keyframe(const StudioData& d, const std::string& sample_token) {
-  if (!d.dataset) return nullptr;
-  auto it = d.keyframe_by_token.find(sample_token);
-  return it == d.keyframe_by_token.end() ? nullptr : &d.dataset->keyframes[it->second];
+  return d.index.scene(sample_token);
 }
 
 void ensure_scene(StudioData& d, const std::string& sample_token) {

@@ -12,6 +12,7 @@
 #include "app/studio/point_colouring.h"
 #include "model/dataset.h"
 #include "model/qa_record.h"
+#include "model/record_index.h"
 #include "model/trace.h"
 #include "model/trace_index.h"
 
@@ -48,15 +49,21 @@ class TraceSet {
 };
 
 struct StudioData {
+  StudioData() = default;
+  StudioData(const StudioData&) = delete;  // `index` refers to this object's vectors
+  StudioData& operator=(const StudioData&) = delete;
+
+  // Rebuilds `index` over the keyframes and records held now; open_dataroot and open_qa call it.
+  void reindex();
+
   std::string cache_dir;  // the user's cache folder (model/user_cache.h); "" = --no-cache
   std::string dataroot, version;
   std::optional<model::Dataset> dataset;
-  std::unordered_map<std::string, size_t> keyframe_by_token;
   bool dataset_from_cache = false;  // the tables came from the cache folder's entry
 
   std::string qa_path;
   std::vector<model::QaRecord> records;  // as read from the file (the source is never modified)
-  std::unordered_map<std::string, size_t> record_by_id;
+  model::RecordIndex index;  // record -> keyframe, target box; by id and by sample token
   std::string mismatch;  // dataroot_mismatch() of the open pair, kept current by open_dataroot / open_qa
 
   // The keyframe of the selected record with its points (empty scene when unknown).

@@ -54,8 +54,7 @@ void select_relative(AppState& s, int step) {
 }
 
 void select_by_id(AppState& s, const std::string& id) {
-  auto it = s.data.record_by_id.find(id);
-  if (it != s.data.record_by_id.end()) select_record(s, static_cast<int>(it->second));
+  if (const auto i = s.data.index.record_index(id)) select_record(s, static_cast<int>(*i));
 }
 
 void fit_view(AppState& s) {

@@ -18,10 +18,7 @@ void refresh_triage(AppState& s) {
   t.side_rows[0].reserve(n);
   for (size_t i = 0; i < n; ++i) {
     const model::QaRecord& rec = s.labels ? s.labels->record(static_cast<int>(i)) : s.data.records[i];
-    const model::Box* box = nullptr;
-    if (rec.target)
-      if (const model::Scene* kf = find_keyframe(s.data, rec.sample_token))
-        box = model::find_box(*kf, rec.target->annotation_token);
+    const model::Box* box = s.data.index.target_box(rec);
     // The status the record would be exported with: an edited record reads "corrected".
     const model::LabelStatus label =
         s.labels ? model::exported_status(s.labels->status(static_cast<int>(i)), s.labels->edited(static_cast<int>(i)))

@@ -12,6 +12,7 @@
 
 #include "model/analysis/query_metrics.h"
 #include "model/analysis/report_merge.h"
+#include "model/record_index.h"
 
 namespace model {
 
@@ -78,10 +79,7 @@ void add_object_shares(EvalReport& rep, const Scene& scene, const QaRecord& reco
 
 EvalReport score_traces(const std::vector<Trace>& traces, const std::vector<QaRecord>& records,
                         const std::vector<Scene>& scenes, const ScoreOptions& opt, const std::string& traces_path) {
-  std::map<std::string, const QaRecord*> by_id;
-  for (const auto& r : records) by_id[r.id] = &r;
-  std::map<std::string, const Scene*> by_token;
-  for (const auto& s : scenes) by_token[s.sample_token] = &s;
+  const RecordIndex index(scenes, records);
   EvalReport rep;
   rep.split = opt.split;
   rep.timing_from_traces = true;
@@ -89,19 +87,17 @@ EvalReport score_traces(const std::vector<Trace>& traces, const std::vector<QaRe
   double sum_q = 0, sum_e = 0;
   for (const Trace& t : traces) {
     if (t.offset) rep.ceiling_is_bound = false;  // the model adds an offset: p^ can leave the hull
-    auto it = by_id.find(t.qa_id);
-    if (it == by_id.end())
-      throw std::runtime_error(traces_path + ": qa_id '" + t.qa_id + "' is not a record of the QA file");
-    const QaRecord& r = *it->second;
+    const QaRecord* rec = index.record(t.qa_id);
+    if (!rec) throw std::runtime_error(traces_path + ": qa_id '" + t.qa_id + "' is not a record of the QA file");
+    const QaRecord& r = *rec;
     if (!seen.insert(t.qa_id).second)
       throw std::runtime_error(traces_path + ": qa_id '" + t.qa_id + "' has two traces (check-traces lists them)");
     if (opt.split != "all" && r.split != opt.split) continue;
-    const Box* box = nullptr;
-    const auto s = by_token.find(r.sample_token);
-    if (s != by_token.end() && r.target) box = find_box(*s->second, r.target->annotation_token);
-    add_query(rep, r, t, box);
-    if (s != by_token.end()) add_object_shares(rep, *s->second, r, t, !shares_scans.count(r.sample_token));
-    if (s != by_token.end() && !t.proposals.empty()) shares_scans.insert(r.sample_token);
+    add_query(rep, r, t, index.target_box(r));
+    if (const Scene* s = index.scene_of(r)) {
+      add_object_shares(rep, *s, r, t, !shares_scans.count(r.sample_token));
+      if (!t.proposals.empty()) shares_scans.insert(r.sample_token);
+    }
     ++rep.queries;
     models.insert(t.model);
     variants.insert(t.variant);

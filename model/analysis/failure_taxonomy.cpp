@@ -14,12 +14,6 @@ constexpr const char* kLocNames[kNumLocFailures] = {"not_applicable", "none", "n
 
 const char* loc_failure_name(LocFailure f) { return kLocNames[static_cast<int>(f)]; }
 
-const Box* find_box(const Scene& scene, const std::string& token) {
-  for (const Box& b : scene.boxes)
-    if (b.token == token) return &b;
-  return nullptr;
-}
-
 bool is_positive_proposal(const Vec2f& p, const std::array<double, 2>& centre, const Box* box) {
   if (!box) {
     double dx = static_cast<double>(p[0]) - centre[0], dy = static_cast<double>(p[1]) - centre[1];

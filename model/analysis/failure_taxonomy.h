@@ -44,9 +44,6 @@ struct FailureAnalysis {
   bool j_star_positive = false;   // j* in P+
 };
 
-// The box of `token` in the scene, or null.
-const Box* find_box(const Scene& scene, const std::string& token);
-
 // Whether a proposal centre p counts as positive for a target at `centre` with box `box`
 // (null: unknown box, use kPositiveRadius around `centre`).
 bool is_positive_proposal(const Vec2f& p, const std::array<double, 2>& centre, const Box* box);

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "model/dataset.h"
+#include "model/record_index.h"
 
 namespace model {
 
@@ -80,12 +81,9 @@ std::vector<TraceProblem> check_trace_set(const std::vector<Trace>& traces, cons
                                           const std::string& path, const std::vector<QaRecord>* records,
                                           std::vector<Scene>* scenes) {
   std::vector<TraceProblem> out;
-  std::map<std::string, const QaRecord*> by_id;
-  if (records)
-    for (const auto& r : *records) by_id[r.id] = &r;
-  std::map<std::string, Scene*> by_token;
-  if (scenes)
-    for (auto& s : *scenes) by_token[s.sample_token] = &s;
+  static const std::vector<QaRecord> kNoRecords;
+  static const std::vector<Scene> kNoScenes;
+  const RecordIndex index(scenes ? *scenes : kNoScenes, records ? *records : kNoRecords);
   std::map<std::string, std::optional<Extent>> extents;  // scans read once; nullopt: unreadable
   std::map<std::string, int> first_line;
   for (size_t k = 0; k < traces.size(); ++k) {
@@ -96,26 +94,26 @@ std::vector<TraceProblem> check_trace_set(const std::vector<Trace>& traces, cons
     check_softmaxes(t, where, out);
     std::string token = t.sample_token;
     if (records) {
-      auto it = by_id.find(t.qa_id);
-      if (it == by_id.end()) {
+      const QaRecord* rec = index.record(t.qa_id);
+      if (!rec) {
         out.push_back({where, "qa_id", "the id of a record of the QA file, no record '" + t.qa_id + "'"});
         continue;
       }
-      const QaRecord& r = *it->second;
+      const QaRecord& r = *rec;
       if (!t.sample_token.empty() && t.sample_token != r.sample_token)
         out.push_back({where, "sample_token", "the QA record's sample_token '" + r.sample_token + "', got '" +
                                                   t.sample_token + "'"});
       token = r.sample_token;
     }
     if (!scenes || token.empty()) continue;
-    auto sc = by_token.find(token);
-    if (sc == by_token.end()) {
+    const std::optional<size_t> sc = index.scene_index(token);
+    if (!sc) {
       out.push_back({where, "sample_token", "a keyframe of the dataroot, no keyframe '" + token + "'"});
       continue;
     }
     auto ex = extents.find(token);
     if (ex == extents.end()) {
-      Scene& s = *sc->second;
+      Scene& s = (*scenes)[*sc];
       std::optional<Extent> e;
       try {
         load_points(s);

@@ -16,6 +16,7 @@
 #include "model/process_memory.h"
 #include "model/progress.h"
 #include "model/qa/generator.h"
+#include "model/record_index.h"
 
 namespace model {
 
@@ -27,14 +28,13 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
   rep.variant = variant_name(session.variant());
   rep.ceiling_is_bound = !variant_has_offset(session.variant());
   rep.split = opt.split;
-  std::map<std::string, Scene*> by_token;
-  for (auto& s : scenes) by_token[s.sample_token] = &s;
+  const RecordIndex index(scenes, records);
   std::map<std::string, std::vector<const QaRecord*>> per_scan;
   int taken = 0;
   for (const auto& r : records) {
     if (opt.split != "all" && r.split != opt.split) continue;
     if (opt.limit > 0 && taken >= opt.limit) break;
-    if (!by_token.count(r.sample_token)) {
+    if (!index.scene_index(r.sample_token)) {
       if (opt.shard_index == 0) ++rep.skipped_no_scan;
       continue;
     }
@@ -61,7 +61,7 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
   int64_t scans_seen = 0;
   for (auto& [token, recs] : per_scan) {
     progress.update(scans_seen++, std::to_string(done) + " questions");
-    Scene& sc = *by_token[token];
+    Scene& sc = scenes[*index.scene_index(token)];
     const bool had = !sc.points.empty();
     if (!had) {
       try {
@@ -89,7 +89,7 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
       }
       sum_q += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - tq).count();
       ++rep.queries;
-      add_query(rep, *r, tr, r->target ? find_box(sc, r->target->annotation_token) : nullptr);
+      add_query(rep, *r, tr, r->target ? find_box(sc, *r->target) : nullptr);
       if (traces) traces->add(tr);
       add_object_shares(rep, sc, *r, tr, !scan_proposals_counted);
       scan_proposals_counted |= !tr.proposals.empty();

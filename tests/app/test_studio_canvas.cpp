@@ -187,8 +187,8 @@ TEST(StudioActions, JKWalkTheFilteredSortedTable) {
     r.id = "tok/single_step/" + std::to_string(k);
     r.task = k % 2 ? model::Task::localization : model::Task::single_step;
     s.data.records.push_back(r);
-    s.data.record_by_id[r.id] = static_cast<size_t>(k);
   }
+  s.data.reindex();
   refresh_triage(s);
   ASSERT_EQ(s.triage.view.size(), 4u);
   s.triage.filter.task = model::Task::single_step;
@@ -209,7 +209,7 @@ TEST(StudioActions, JKWalkTheFilteredSortedTable) {
 TEST(StudioActions, TriageCoversBothSides) {
   AppState s;
   s.data.records = {record()};
-  s.data.record_by_id[record().id] = 0;
+  s.data.reindex();
   model::Trace far = trace();
   far.pred_xy = model::Vec2f{9.0f, 10.0f};  // 3 m off the target at (6, 10)
   s.sides[0].traces = traces_from({trace()}, "a.jsonl");

@@ -223,12 +223,12 @@ TEST(StudioData, DatarootMismatchSaysHowManyMatchAndWhereTheOthersAreFrom) {
   model::Scene k;
   k.sample_token = "tok0";
   d.dataset->keyframes.push_back(k);
-  d.keyframe_by_token["tok0"] = 0;
   model::QaRecord a;
   a.sample_token = "tok0";
   a.split = "train";
   a.dataset = "sim";
   d.records = {a};
+  d.reindex();
   EXPECT_EQ(dataroot_mismatch(d), "");  // every record matches
   model::QaRecord b = a;
   b.sample_token = "real0";

@@ -173,14 +173,6 @@ TEST(FailureTaxonomy, BadJStarIsAnError) {
   EXPECT_THROW(classify_failure(r, t, nullptr), std::runtime_error);
 }
 
-TEST(FailureTaxonomy, FindBoxByToken) {
-  Scene s;
-  s.boxes = {car_box(), car_box()};
-  s.boxes[1].token = "other";
-  EXPECT_EQ(find_box(s, "other"), &s.boxes[1]);
-  EXPECT_EQ(find_box(s, "missing"), nullptr);
-}
-
 TEST(FailureTaxonomy, CountsOverSelectedRows) {
   std::vector<FailureAnalysis> fs(5);
   fs[0].loc = LocFailure::proposal_miss;
