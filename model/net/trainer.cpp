@@ -2,6 +2,7 @@
 // end-to-end with the encoder at its own LR).
 #include "model/net/trainer.h"
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -19,6 +20,7 @@
 #include "model/net/spatial_lm.h"
 #include "model/net/train_util.h"
 #include "model/qa/rng.h"
+#include "model/record_index.h"
 
 namespace model {
 
@@ -36,9 +38,7 @@ struct ScanItem {
 // point augmentation, and per scan (in training order) its token, point file size and every question record.
 // A resumed run refuses other data, so "same losses as an uninterrupted run" can hold.
 std::string training_data_digest(const NetConfig& cfg, const PointAugment& aug,
-                                 const std::map<std::string, ScanItem>& items, const std::vector<QaRecord>& records) {
-  std::map<std::string, const QaRecord*> by_id;
-  for (const auto& r : records) by_id[r.id] = &r;
+                                 const std::map<std::string, ScanItem>& items, const RecordIndex& index) {
   uint64_t h = fnv1a64(config_to_json(cfg));
   if (aug.enabled) {  // the augmented points are part of what a step sees
     char a[256];
@@ -56,7 +56,7 @@ std::string training_data_digest(const NetConfig& cfg, const PointAugment& aug,
       const auto size = std::filesystem::file_size(item.scene->scan_path, ec);
       h = fnv1a64(item.scene->lidar_path + "|" + std::to_string(ec ? 0 : size), h);
     }
-    for (const auto& q : item.questions) h = fnv1a64(to_json_line(*by_id.at(q.qa_id)), h);
+    for (const auto& q : item.questions) h = fnv1a64(to_json_line(*index.record(q.qa_id)), h);
   }
   char buf[17];
   std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
@@ -78,28 +78,21 @@ void check_resume(const TrainState& st, int64_t total, const std::string& digest
                              build_commit() + "; rebuild that commit, or pass --allow-other-build to continue anyway");
 }
 
-}  // namespace
-
-TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptions& opt) {
-  using clock = std::chrono::steady_clock;
-  const auto t0 = clock::now();
-  torch::set_num_threads(opt.threads);
-  torch::manual_seed(cfg.seed);
-  Logger log(opt.log_path.empty() ? opt.out + ".log" : opt.log_path, opt.quiet);
-  Tokenizer tok;
-  SpatialLm model(cfg, tok);
-
-  Checkpoint resume_ck;
-  const bool resuming = !opt.resume.empty();
-  if (resuming) {
-    resume_ck = read_checkpoint(opt.resume);
-    check_vocabulary(resume_ck, tok, opt.resume);
-    if (resume_ck.config.variant != cfg.variant)
-      throw std::runtime_error(opt.resume + ": checkpoint variant " + variant_name(resume_ck.config.variant) +
+// The weights the run starts from: the run it resumes (returned, with its state and optimizer),
+// a trained model (--init), a pretrained encoder, or the initialisation.
+Checkpoint load_start_weights(SpatialLm& model, const Tokenizer& tok, const NetConfig& cfg, const TrainOptions& opt,
+                              Logger& log) {
+  if (!opt.resume.empty()) {
+    Checkpoint ck = read_checkpoint(opt.resume);
+    check_vocabulary(ck, tok, opt.resume);
+    if (ck.config.variant != cfg.variant)
+      throw std::runtime_error(opt.resume + ": checkpoint variant " + variant_name(ck.config.variant) +
                                " differs from --variant " + variant_name(cfg.variant));
-    load_tensors(*model, resume_ck, opt.resume);
-    log.line("resumed from " + opt.resume + " at step " + std::to_string(resume_ck.state.step));
-  } else if (!opt.init.empty()) {
+    load_tensors(*model, ck, opt.resume);
+    log.line("resumed from " + opt.resume + " at step " + std::to_string(ck.state.step));
+    return ck;
+  }
+  if (!opt.init.empty()) {
     if (!opt.encoder_checkpoint.empty()) throw std::invalid_argument("train: an initial model and an encoder checkpoint exclude each other");
     auto init = read_checkpoint(opt.init);
     if (init.kind != "model") throw std::runtime_error(opt.init + ": expected a trained model checkpoint, found kind '" + init.kind + "'");
@@ -116,57 +109,60 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
     load_tensors(*model, enc, opt.encoder_checkpoint, "encoder.");
     log.line("encoder initialised from " + opt.encoder_checkpoint);
   }
+  return {};
+}
 
-  // Group the questions of the split by scan.
-  std::map<std::string, Scene*> by_token;
-  for (auto& s : data.scenes) by_token[s.sample_token] = &s;
+// The questions of the split, grouped by scan (ordered by sample token: the digest and the
+// epoch order depend on it). Records whose keyframe is not loaded are counted in `missing`.
+std::map<std::string, ScanItem> group_by_scan(TrainData& data, const RecordIndex& index, const TrainOptions& opt,
+                                              const NetConfig& cfg, const Tokenizer& tok, int& missing) {
   std::map<std::string, ScanItem> items;
-  int missing = 0;
   for (const auto& r : data.records) {
     if (opt.split != "all" && r.split != opt.split) continue;
-    auto it = by_token.find(r.sample_token);
-    if (it == by_token.end()) { ++missing; continue; }
+    const auto at = index.scene_index(r.sample_token);
+    if (!at) { ++missing; continue; }
+    Scene* scene = &data.scenes[*at];
     auto& item = items[r.sample_token];
-    item.scene = it->second;
-    item.questions.push_back(make_example(r, it->second, tok, cfg.variant));
+    item.scene = scene;
+    item.questions.push_back(make_example(r, scene, tok, cfg.variant));
   }
-  // Every scan is read once before the first step: a damaged one skips its keyframe. With a
-  // frozen encoder the same pass caches the scan's point tokens.
-  if (cfg.freeze_encoder)
-    for (auto& p : model->encoder_parameters()) p.set_requires_grad(false);
-  {
-    torch::NoGradGuard ng;
-    const auto tc = clock::now();
-    size_t done = 0, skipped = 0;
-    const size_t n = items.size();
-    for (auto it = items.begin(); it != items.end(); ++done) {
-      ScanItem& item = it->second;
-      Scene& sc = *item.scene;
-      const bool had = !sc.points.empty();
-      if (!load_points_or_skip(sc, log, std::to_string(item.questions.size()) + " training questions")) {
-        it = items.erase(it);
-        ++skipped;
-        continue;
-      }
-      if (cfg.freeze_encoder) {
-        auto in = scan_to_input(training_points(sc, opt.augment, cfg.seed, -1), cfg);
-        item.tokens = model->encoder->select_tokens(model->encoder->forward(in), in);
-      }
-      if (!had) { sc.points.clear(); sc.points.shrink_to_fit(); }
-      ++it;
-      if (cfg.freeze_encoder && ((done + 1) % 50 == 0 || done + 1 == n))
-        log.progress("caching point tokens (frozen encoder)", static_cast<int64_t>(done + 1), static_cast<int64_t>(n),
-                     std::chrono::duration<double>(clock::now() - tc).count(), "");
-    }
-    if (skipped) log.line(std::to_string(skipped) + " of " + std::to_string(n) + " scans could not be read and were skipped");
-  }
-  std::vector<ScanItem*> scans;
-  int nq = 0;
-  for (auto& kv : items) { scans.push_back(&kv.second); nq += static_cast<int>(kv.second.questions.size()); }
-  if (scans.empty()) throw std::runtime_error("no QA records of split '" + opt.split + "' match a readable keyframe of the dataset");
-  log.line("training " + std::string(variant_name(cfg.variant)) + " on " + std::to_string(nq) + " questions over " +
-           std::to_string(scans.size()) + " scans" + (missing ? " (" + std::to_string(missing) + " records without a keyframe skipped)" : ""));
+  return items;
+}
 
+// Every scan is read once before the first step: a damaged one skips its keyframe. With a
+// frozen encoder the same pass caches the scan's point tokens.
+void read_scans(std::map<std::string, ScanItem>& items, SpatialLm& model, const NetConfig& cfg,
+                const TrainOptions& opt, Logger& log) {
+  using clock = std::chrono::steady_clock;
+  torch::NoGradGuard ng;
+  const auto tc = clock::now();
+  size_t done = 0, skipped = 0;
+  const size_t n = items.size();
+  for (auto it = items.begin(); it != items.end(); ++done) {
+    ScanItem& item = it->second;
+    Scene& sc = *item.scene;
+    const bool had = !sc.points.empty();
+    if (!load_points_or_skip(sc, log, std::to_string(item.questions.size()) + " training questions")) {
+      it = items.erase(it);
+      ++skipped;
+      continue;
+    }
+    if (cfg.freeze_encoder) {
+      auto in = scan_to_input(training_points(sc, opt.augment, cfg.seed, -1), cfg);
+      item.tokens = model->encoder->select_tokens(model->encoder->forward(in), in);
+    }
+    if (!had) { sc.points.clear(); sc.points.shrink_to_fit(); }
+    ++it;
+    if (cfg.freeze_encoder && ((done + 1) % 50 == 0 || done + 1 == n))
+      log.progress("caching point tokens (frozen encoder)", static_cast<int64_t>(done + 1), static_cast<int64_t>(n),
+                   std::chrono::duration<double>(clock::now() - tc).count(), "");
+  }
+  if (skipped) log.line(std::to_string(skipped) + " of " + std::to_string(n) + " scans could not be read and were skipped");
+}
+
+// AdamW over the LM and heads (and the encoder at its own LR when it trains), with the
+// resumed run's moments.
+std::unique_ptr<torch::optim::AdamW> make_optimizer(SpatialLm& model, const NetConfig& cfg, const Checkpoint& resume) {
   std::vector<torch::optim::OptimizerParamGroup> groups;
   groups.emplace_back(model->head_parameters(), std::make_unique<torch::optim::AdamWOptions>(cfg.lr_lm));
   if (!cfg.freeze_encoder)
@@ -175,13 +171,107 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
     auto& o = static_cast<torch::optim::AdamWOptions&>(g.options());
     o.betas({cfg.adam_beta1, cfg.adam_beta2}).weight_decay(cfg.weight_decay);
   }
-  std::vector<double> base_lr{cfg.lr_lm, cfg.lr_encoder};
-  torch::optim::AdamW optim(std::move(groups), torch::optim::AdamWOptions(cfg.lr_lm));
-  if (resuming && !resume_ck.optimizer_blob.empty()) {
-    std::istringstream is(resume_ck.optimizer_blob);
-    torch::load(optim, is);
+  auto optim = std::make_unique<torch::optim::AdamW>(std::move(groups), torch::optim::AdamWOptions(cfg.lr_lm));
+  if (!resume.optimizer_blob.empty()) {
+    std::istringstream is(resume.optimizer_blob);
+    torch::load(*optim, is);
   }
+  return optim;
+}
 
+// The running means between two progress lines; saved in the checkpoint, so a resumed run's
+// first line averages the same steps as an uninterrupted run's.
+struct LossWindow {
+  RunningMean loss, lm, l1, con, acc;
+  std::array<RunningMean*, 5> all() { return {&loss, &lm, &l1, &con, &acc}; }
+  void restore(const std::vector<double>& saved) {
+    auto w = all();
+    if (saved.size() != 2 * w.size()) return;
+    for (size_t k = 0; k < w.size(); ++k) {
+      w[k]->sum = saved[2 * k];
+      w[k]->n = static_cast<int64_t>(saved[2 * k + 1]);
+    }
+  }
+  std::vector<double> saved() {
+    std::vector<double> out;
+    for (const RunningMean* m : all()) {
+      out.push_back(m->sum);
+      out.push_back(static_cast<double>(m->n));
+    }
+    return out;
+  }
+  void reset() {
+    for (RunningMean* m : all()) m->reset();
+  }
+};
+
+// The scan order of an epoch: a shuffle that depends only on (seed, epoch), so a resumed run
+// draws the same batches.
+std::vector<size_t> epoch_order(size_t n, uint64_t seed, int64_t epoch) {
+  std::vector<size_t> order(n);
+  for (size_t i = 0; i < n; ++i) order[i] = i;
+  std::mt19937_64 rng(seed * 1000003ULL + static_cast<uint64_t>(epoch));
+  std::shuffle(order.begin(), order.end(), rng);
+  return order;
+}
+
+// The gradients of one step over `batch` (accumulated, each scan weighted 1/|batch|); returns
+// the step's mean loss and adds its parts to the window.
+double accumulate_step(SpatialLm& model, const std::vector<ScanItem*>& batch, const NetConfig& cfg,
+                       const TrainOptions& opt, int64_t step, int pad_id, Logger& log, LossWindow& w) {
+  double step_loss = 0;
+  const double n = static_cast<double>(batch.size());
+  for (ScanItem* item : batch) {
+    PointTokens tokens = item->tokens;
+    if (!cfg.freeze_encoder) {
+      Scene& sc = *item->scene;
+      const bool had = !sc.points.empty();
+      if (!load_points_or_skip(sc, log, "step " + std::to_string(step))) continue;  // changed since the first pass
+      auto in = scan_to_input(training_points(sc, opt.augment, cfg.seed, step), cfg);
+      if (!had) sc.points.clear();
+      tokens = model->encoder->select_tokens(model->encoder->forward(in), in);
+    }
+    auto st = model->prepare(tokens);
+    std::vector<const QuestionExample*> qs;
+    for (auto& q : item->questions) qs.push_back(&q);
+    auto l = scan_loss(model, st, qs, pad_id);
+    (l.total / n).backward();
+    step_loss += l.total.item<double>() / n;
+    w.lm.add(l.lm);
+    if (l.grounded) { w.l1.add(l.l1); w.con.add(l.con); }
+    if (l.answer_tokens) w.acc.add(static_cast<double>(l.answer_tokens_correct) / l.answer_tokens);
+  }
+  return step_loss;
+}
+
+}  // namespace
+
+TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptions& opt) {
+  using clock = std::chrono::steady_clock;
+  const auto t0 = clock::now();
+  torch::set_num_threads(opt.threads);
+  torch::manual_seed(cfg.seed);
+  Logger log(opt.log_path.empty() ? opt.out + ".log" : opt.log_path, opt.quiet);
+  Tokenizer tok;
+  SpatialLm model(cfg, tok);
+  const bool resuming = !opt.resume.empty();
+  const Checkpoint resume_ck = load_start_weights(model, tok, cfg, opt, log);
+
+  const RecordIndex index(data.scenes, data.records);
+  int missing = 0;
+  std::map<std::string, ScanItem> items = group_by_scan(data, index, opt, cfg, tok, missing);
+  if (cfg.freeze_encoder)
+    for (auto& p : model->encoder_parameters()) p.set_requires_grad(false);
+  read_scans(items, model, cfg, opt, log);
+  std::vector<ScanItem*> scans;
+  int nq = 0;
+  for (auto& kv : items) { scans.push_back(&kv.second); nq += static_cast<int>(kv.second.questions.size()); }
+  if (scans.empty()) throw std::runtime_error("no QA records of split '" + opt.split + "' match a readable keyframe of the dataset");
+  log.line("training " + std::string(variant_name(cfg.variant)) + " on " + std::to_string(nq) + " questions over " +
+           std::to_string(scans.size()) + " scans" + (missing ? " (" + std::to_string(missing) + " records without a keyframe skipped)" : ""));
+
+  auto optim = make_optimizer(model, cfg, resume_ck);
+  const std::vector<double> base_lr{cfg.lr_lm, cfg.lr_encoder};
   const int64_t spe = (static_cast<int64_t>(scans.size()) + cfg.scans_per_step - 1) / cfg.scans_per_step;
   int64_t total = spe * cfg.epochs;
   if (opt.max_steps > 0) total = std::min(total, opt.max_steps);
@@ -191,17 +281,11 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
   sum.total_steps = total;
   sum.scans = static_cast<int>(scans.size());
   sum.questions = nq;
-  const std::string digest = training_data_digest(cfg, opt.augment, items, data.records);
+  const std::string digest = training_data_digest(cfg, opt.augment, items, index);
   sum.data_digest = digest;
   if (resuming) check_resume(resume_ck.state, total, digest, opt);
-  RunningMean m_loss, m_lm, m_l1, m_con, m_acc;
-  RunningMean* window[] = {&m_loss, &m_lm, &m_l1, &m_con, &m_acc};
-  if (resuming && resume_ck.state.log_window.size() == 2 * std::size(window)) {
-    for (size_t k = 0; k < std::size(window); ++k) {
-      window[k]->sum = resume_ck.state.log_window[2 * k];
-      window[k]->n = static_cast<int64_t>(resume_ck.state.log_window[2 * k + 1]);
-    }
-  }
+  LossWindow window;
+  if (resuming) window.restore(resume_ck.state.log_window);
   auto save = [&](double last_loss, const std::string& path, bool with_optimizer) {
     Checkpoint ck;
     ck.config = cfg;
@@ -211,18 +295,16 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
     ck.state.last_loss = last_loss;
     ck.state.data_digest = digest;
     ck.state.build_commit = build_commit();
-    for (const RunningMean* m : window) {
-      ck.state.log_window.push_back(m->sum);
-      ck.state.log_window.push_back(static_cast<double>(m->n));
-    }
+    ck.state.log_window = window.saved();
     ck.tensors = module_tensors(*model);
     if (with_optimizer) {
       std::ostringstream os;
-      torch::save(optim, os);
+      torch::save(*optim, os);
       ck.optimizer_blob = os.str();
     }
     save_checkpoint(path, ck);
   };
+
   model->train();
   const auto tl = clock::now();
   const int64_t start_step = step;
@@ -231,55 +313,33 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
   double last_loss = resuming ? resume_ck.state.last_loss : 0;
   while (step < total) {
     const int64_t epoch = step / spe;
-    if (epoch != order_epoch) {  // the epoch's scan order depends only on (seed, epoch): resumable
-      order.resize(scans.size());
-      for (size_t i = 0; i < order.size(); ++i) order[i] = i;
-      std::mt19937_64 rng(cfg.seed * 1000003ULL + static_cast<uint64_t>(epoch));
-      std::shuffle(order.begin(), order.end(), rng);
+    if (epoch != order_epoch) {
+      order = epoch_order(scans.size(), cfg.seed, epoch);
       order_epoch = epoch;
     }
     const double lr_f = cosine_lr_factor(step, total, warmup);
-    for (size_t g = 0; g < optim.param_groups().size(); ++g)
-      static_cast<torch::optim::AdamWOptions&>(optim.param_groups()[g].options()).lr(base_lr[g] * lr_f);
-    optim.zero_grad();
+    for (size_t g = 0; g < optim->param_groups().size(); ++g)
+      static_cast<torch::optim::AdamWOptions&>(optim->param_groups()[g].options()).lr(base_lr[g] * lr_f);
+    optim->zero_grad();
     const size_t b0 = static_cast<size_t>((step % spe) * cfg.scans_per_step);
     const size_t b1 = std::min(order.size(), b0 + cfg.scans_per_step);
-    double step_loss = 0;
-    for (size_t b = b0; b < b1; ++b) {
-      ScanItem& it = *scans[order[b]];
-      PointTokens tokens = it.tokens;
-      if (!cfg.freeze_encoder) {
-        Scene& sc = *it.scene;
-        const bool had = !sc.points.empty();
-        if (!load_points_or_skip(sc, log, "step " + std::to_string(step))) continue;  // changed since the first pass
-        auto in = scan_to_input(training_points(sc, opt.augment, cfg.seed, step), cfg);
-        if (!had) sc.points.clear();
-        tokens = model->encoder->select_tokens(model->encoder->forward(in), in);
-      }
-      auto st = model->prepare(tokens);
-      std::vector<const QuestionExample*> qs;
-      for (auto& q : it.questions) qs.push_back(&q);
-      auto l = scan_loss(model, st, qs, tok.pad_id());
-      (l.total / static_cast<double>(b1 - b0)).backward();
-      step_loss += l.total.item<double>() / static_cast<double>(b1 - b0);
-      m_lm.add(l.lm);
-      if (l.grounded) { m_l1.add(l.l1); m_con.add(l.con); }
-      if (l.answer_tokens) m_acc.add(static_cast<double>(l.answer_tokens_correct) / l.answer_tokens);
-    }
+    std::vector<ScanItem*> batch;
+    for (size_t b = b0; b < b1; ++b) batch.push_back(scans[order[b]]);
+    const double step_loss = accumulate_step(model, batch, cfg, opt, step, tok.pad_id(), log, window);
     torch::nn::utils::clip_grad_norm_(model->parameters(), cfg.grad_clip);
-    optim.step();
+    optim->step();
     ++step;
     last_loss = step_loss;
-    m_loss.add(step_loss);
+    window.loss.add(step_loss);
     sum.loss_per_step.push_back(step_loss);
     const double el = std::chrono::duration<double>(clock::now() - tl).count();
     if (step % opt.log_every == 0 || step == total) {
       char buf[256];
       std::snprintf(buf, sizeof buf, "epoch %lld loss %.4f (lm %.4f l1 %.3f con %.3f) tok_acc %.3f lr %.2e",
-                    static_cast<long long>(epoch), m_loss.mean(), m_lm.mean(), m_l1.mean(), m_con.mean(), m_acc.mean(),
-                    base_lr[0] * lr_f);
+                    static_cast<long long>(epoch), window.loss.mean(), window.lm.mean(), window.l1.mean(),
+                    window.con.mean(), window.acc.mean(), base_lr[0] * lr_f);
       log.progress("step", step - start_step, total - start_step, el, buf, step, total);
-      m_loss.reset(); m_lm.reset(); m_l1.reset(); m_con.reset(); m_acc.reset();
+      window.reset();
     }
     if (step % opt.save_every == 0) save(last_loss, opt.out, true);
     if (opt.time_budget_s > 0 && std::chrono::duration<double>(clock::now() - t0).count() > opt.time_budget_s) {
