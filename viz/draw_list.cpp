@@ -187,53 +187,26 @@ void arrow(ImDrawList& dl, ImVec2 a, ImVec2 b, ImU32 c, float th, float head) {
   dl.AddTriangleFilled(b, l, r, c);
 }
 
-}  // namespace
+// What painting one panel needs: its two draw lists (under and over the points), the panel,
+// its layout and text sizes.
+struct PanelPaint {
+  ImDrawList& U;
+  ImDrawList& O;
+  const Panel& p;
+  const PanelLayout& L;
+  const FontSet& fonts;
+  TextPixels tp;
+  float m;        // the margin, from the text size
+  ImVec2 pa, pb;  // the plot's corners
+  ImVec2 px(Vec2 w) const { return iv(L.to_px(w)); }
+};
 
-PanelPainter::PanelPainter() : shared_(new ImDrawListSharedData) {
-  under_.reset(new ImDrawList(shared_.get()));
-  over_.reset(new ImDrawList(shared_.get()));
-}
-
-PanelPainter::~PanelPainter() = default;
-
-ImDrawList& PanelPainter::under() { return *under_; }
-ImDrawList& PanelPainter::over() { return *over_; }
-
-void PanelPainter::begin(const FontSet& fonts, int fb_w, int fb_h) {
-  ImFontAtlas* atlas = fonts.atlas();
-  shared_->TexUvWhitePixel = atlas->TexUvWhitePixel;
-  shared_->TexUvLines = atlas->TexUvLines;
-  shared_->Font = atlas->Fonts[0];
-  shared_->FontSize = atlas->Fonts[0]->FontSize;
-  shared_->CurveTessellationTol = 1.25f;
-  shared_->SetCircleTessellationMaxError(0.30f);
-  shared_->InitialFlags = ImDrawListFlags_AntiAliasedLines | ImDrawListFlags_AntiAliasedLinesUseTex |
-                          ImDrawListFlags_AntiAliasedFill | ImDrawListFlags_AllowVtxOffset;
-  shared_->ClipRectFullscreen = ImVec4(0, 0, float(fb_w), float(fb_h));
-  for (ImDrawList* dl : {under_.get(), over_.get()}) {
-    dl->_ResetForNewFrame();
-    dl->PushClipRectFullScreen();
-    dl->PushTextureID(atlas->TexID);
-  }
-}
-
-void PanelPainter::paint_sheet_title(const std::string& title, const PixelRect& band, const FontSet& fonts) {
-  const TextPixels tp = text_pixels_for(band.w, band.w);
-  const float px = tp.large * 1.15f;
-  text_at(*over_, fonts, px, ImVec2(band.x + band.w * 0.5f, band.y + tp.normal * 0.5f), Anchor::top, title, kInk,
-          false, band.w - 2 * tp.normal);
-}
-
-void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontSet& fonts) {
-  ImDrawList& U = *under_;
-  ImDrawList& O = *over_;
-  const TextPixels tp = text_pixels_for(L.panel.w, L.panel.h);
-  const float m = std::round(tp.normal * 0.6f);
-  const ImVec2 pa(L.plot.x, L.plot.y), pb(L.plot.x + L.plot.w, L.plot.y + L.plot.h);
-  auto px = [&](Vec2 w) { return iv(L.to_px(w)); };
-
+// The grid under the vector layers, ticks and axis labels.
+void paint_grid(const PanelPaint& pp) {
+  auto& [U, O, p, L, fonts, tp, m, pa, pb] = pp;
+  auto px = [&](Vec2 w) { return pp.px(w); };
   // The panel and plot backgrounds are cleared by the renderer (a full-area quad costs
-  // llvmpipe ~10 ms of fragment work); the grid goes under the vector layers.
+  // llvmpipe ~10 ms of fragment work).
   const float x_lo = L.view.center[0] - L.view.half_w, x_hi = L.view.center[0] + L.view.half_w;
   const float y_lo = L.view.center[1] - L.view.half_h, y_hi = L.view.center[1] + L.view.half_h;
   const float step = nice_step(std::min(x_hi - x_lo, y_hi - y_lo), 6);
@@ -269,10 +242,12 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
     text_at(O, fonts, tp.small, ImVec2(pb.x, pb.y + m * 0.35f), Anchor::top_right, xlab, kInk, false);
     text_at(O, fonts, tp.small, ImVec2(L.panel.x + m, pa.y - 2), Anchor::bottom_left, "y (m)", kInk, false);
   }
+}
 
-  // Everything in world coordinates is clipped to the plot.
-  U.PushClipRect(pa, pb, true);
-  O.PushClipRect(pa, pb, true);
+// The world-coordinate glyphs (clipped to the plot by the caller), then every label.
+void paint_world(const PanelPaint& pp) {
+  auto& [U, O, p, L, fonts, tp, m, pa, pb] = pp;
+  auto px = [&](Vec2 w) { return pp.px(w); };
   for (const auto& c : p.circles) {
     ImDrawList& dl = c.under_points ? U : O;
     const ImVec2 cc = px(c.c);
@@ -317,6 +292,11 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
     const LabelLook look = label_look(p, l);
     text_at(O, fonts, l.px, ImVec2(l.rect.x, l.rect.y), Anchor::top_left, *look.text, look.color, look.background);
   }
+}
+
+// A scale bar of a round length in the plot's lower left corner.
+void paint_scale_bar(const PanelPaint& pp) {
+  auto& [U, O, p, L, fonts, tp, m, pa, pb] = pp;
   const float len_m = nice_step(2 * L.view.half_w, 5), len_px = len_m * L.px_per_m;
   if (p.scale_bar && std::isfinite(len_px) && len_px > 0 && len_px < L.plot.w) {
     const ImVec2 a(pa.x + m * 1.5f, pb.y - m * 1.5f);
@@ -330,11 +310,11 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
     O.AddLine(ImVec2(a.x + len_px, a.y - 9), ImVec2(a.x + len_px, a.y), col(kInk), 1.5f);
     text_at(O, fonts, tp.small, ImVec2(a.x + len_px * 0.5f, a.y - 8), Anchor::bottom, buf, kInk, false);
   }
-  U.PopClipRect();
-  O.PopClipRect();
-  O.AddRect(ImVec2(pa.x - 0.5f, pa.y - 0.5f), ImVec2(pb.x + 0.5f, pb.y + 0.5f), col(kMuted), 0, 0, 1);
+}
 
-  // Title band.
+// The title and subtitle band.
+void paint_title(const PanelPaint& pp) {
+  auto& [U, O, p, L, fonts, tp, m, pa, pb] = pp;
   float ty = L.title.y + m;
   const float wrap = L.panel.w - 2 * m;
   if (!p.title.empty()) {
@@ -343,13 +323,13 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
   }
   if (!p.subtitle.empty())
     text_at(O, fonts, tp.normal, ImVec2(L.panel.x + m, ty), Anchor::top_left, p.subtitle, kMuted, false, wrap);
+}
 
-  // Legend, then colour bars, in the side column.
-  if (L.side.w <= 0) return;
+// The legend rows from `y` down; `y` ends below the last row.
+void paint_legend(const PanelPaint& pp, float& y) {
+  auto& [U, O, p, L, fonts, tp, m, pa, pb] = pp;
   const float sx = L.side.x, sw = L.side.w;
-  float y = L.side.y;
   const float row = std::round(tp.small * 1.55f), sz = std::round(tp.small * 1.1f);
-  O.PushClipRect(ImVec2(sx - 1, L.panel.y), ImVec2(L.panel.x + L.panel.w, L.panel.y + L.panel.h), true);
   for (const auto& e : p.legend) {
     const ImVec2 c(sx + sz * 0.75f, y + row * 0.5f);
     switch (e.swatch) {
@@ -369,7 +349,12 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
     text_at(O, fonts, tp.small, ImVec2(sx + sz * 1.8f, c.y), Anchor::left, e.label, kInk, false, sw - sz * 1.8f);
     y += std::max(row, fonts.text_height(e.label, tp.small, sw - sz * 1.8f) + tp.small * 0.45f);
   }
-  if (!p.legend.empty()) y += row * 0.6f;
+}
+
+// The colour bars with their ticks, from `y` to the bottom of the side column.
+void paint_colorbars(const PanelPaint& pp, float y) {
+  auto& [U, O, p, L, fonts, tp, m, pa, pb] = pp;
+  const float sx = L.side.x, sw = L.side.w;
   const float bars_h = L.side.y + L.side.h - y;
   const int nbars = int(p.colorbars.size());
   for (int i = 0; i < nbars; ++i) {
@@ -399,7 +384,68 @@ void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontS
     }
     y += h + tp.small * 1.6f;
   }
-  O.PopClipRect();
+}
+
+}  // namespace
+
+PanelPainter::PanelPainter() : shared_(new ImDrawListSharedData) {
+  under_.reset(new ImDrawList(shared_.get()));
+  over_.reset(new ImDrawList(shared_.get()));
+}
+
+PanelPainter::~PanelPainter() = default;
+
+ImDrawList& PanelPainter::under() { return *under_; }
+ImDrawList& PanelPainter::over() { return *over_; }
+
+void PanelPainter::begin(const FontSet& fonts, int fb_w, int fb_h) {
+  ImFontAtlas* atlas = fonts.atlas();
+  shared_->TexUvWhitePixel = atlas->TexUvWhitePixel;
+  shared_->TexUvLines = atlas->TexUvLines;
+  shared_->Font = atlas->Fonts[0];
+  shared_->FontSize = atlas->Fonts[0]->FontSize;
+  shared_->CurveTessellationTol = 1.25f;
+  shared_->SetCircleTessellationMaxError(0.30f);
+  shared_->InitialFlags = ImDrawListFlags_AntiAliasedLines | ImDrawListFlags_AntiAliasedLinesUseTex |
+                          ImDrawListFlags_AntiAliasedFill | ImDrawListFlags_AllowVtxOffset;
+  shared_->ClipRectFullscreen = ImVec4(0, 0, float(fb_w), float(fb_h));
+  for (ImDrawList* dl : {under_.get(), over_.get()}) {
+    dl->_ResetForNewFrame();
+    dl->PushClipRectFullScreen();
+    dl->PushTextureID(atlas->TexID);
+  }
+}
+
+void PanelPainter::paint_sheet_title(const std::string& title, const PixelRect& band, const FontSet& fonts) {
+  const TextPixels tp = text_pixels_for(band.w, band.w);
+  const float px = tp.large * 1.15f;
+  text_at(*over_, fonts, px, ImVec2(band.x + band.w * 0.5f, band.y + tp.normal * 0.5f), Anchor::top, title, kInk,
+          false, band.w - 2 * tp.normal);
+}
+
+void PanelPainter::paint_panel(const Panel& p, const PanelLayout& L, const FontSet& fonts) {
+  const TextPixels tp = text_pixels_for(L.panel.w, L.panel.h);
+  const PanelPaint c{*under_, *over_, p, L, fonts, tp, std::round(tp.normal * 0.6f),
+                     ImVec2(L.plot.x, L.plot.y), ImVec2(L.plot.x + L.plot.w, L.plot.y + L.plot.h)};
+  paint_grid(c);
+  // Everything in world coordinates is clipped to the plot.
+  c.U.PushClipRect(c.pa, c.pb, true);
+  c.O.PushClipRect(c.pa, c.pb, true);
+  paint_world(c);
+  paint_scale_bar(c);
+  c.U.PopClipRect();
+  c.O.PopClipRect();
+  c.O.AddRect(ImVec2(c.pa.x - 0.5f, c.pa.y - 0.5f), ImVec2(c.pb.x + 0.5f, c.pb.y + 0.5f), col(kMuted), 0, 0, 1);
+  paint_title(c);
+
+  // Legend, then colour bars, in the side column.
+  if (L.side.w <= 0) return;
+  float y = L.side.y;
+  c.O.PushClipRect(ImVec2(L.side.x - 1, L.panel.y), ImVec2(L.panel.x + L.panel.w, L.panel.y + L.panel.h), true);
+  paint_legend(c, y);
+  if (!p.legend.empty()) y += std::round(tp.small * 1.55f) * 0.6f;
+  paint_colorbars(c, y);
+  c.O.PopClipRect();
 }
 
 }  // namespace viz
