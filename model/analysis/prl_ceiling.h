@@ -29,7 +29,7 @@ struct PrlCeiling {
   int best_proposal_j = -1;        // the proposal that reaches best_proposal
 };
 
-// `target` is the target centre; `r_agg` the checkpoint's aggregation radius (SPEC: 2.5 m).
+// `target` is the target centre; `r_agg` the aggregation radius the trace was made with.
 PrlCeiling prl_ceiling(const Trace& trace, const std::array<double, 2>& target, double r_agg);
 
 }  // namespace model

@@ -29,8 +29,8 @@ std::vector<LidarPoint> parse_scan_bin(std::string_view bytes, const std::string
 // Whole file into memory; throws DataError when it cannot be opened or read.
 std::string read_file(const std::string& path);
 
-// Points inside a box (BEV oriented rectangle, z within centre +- h/2), the rule of
-// check_qa.py --recount. Points and box in the same frame.
+// Points inside a box (BEV oriented rectangle, z within centre +- h/2): how num_lidar_pts is
+// counted from a scan. Points and box in the same frame.
 int count_points_in_box(const std::vector<LidarPoint>& points, const Box& box);
 
 // ---------------------------------------------------------------- KITTI object layout

@@ -1,5 +1,5 @@
-// One record against the rules, following check_qa.py's check_record rule by rule so the
-// studio and the checker name the same problems.
+// One record against the rules, rule by rule in the order of docs/qa_rules.md, so that each
+// problem is named by the rule it breaks.
 #include "model/qa/check.h"
 
 #include <algorithm>

@@ -1,5 +1,5 @@
-// Re-checks one QA record against the docs/qa_rules.md rules on its scene: the same rules as
-// shared/tools/check_qa.py's check_record, for the studio's annotation re-check.
+// Re-checks one QA record against the docs/qa_rules.md rules on its scene, each rule the
+// record breaks in words: the studio's annotation re-check.
 #pragma once
 
 #include <string>

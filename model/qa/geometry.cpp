@@ -1,6 +1,6 @@
-// BEV geometry of the QA rules. Each test follows shared/tools/check_qa.py operation by
-// operation (same formulas, same order, same tolerances) so that boundary cases fall the
-// same way in both; the cheap bounding-circle rejections in front of the exact tests are
+// BEV geometry of the QA rules (docs/qa_rules.md). Each test is written operation by
+// operation as the rules state it (the formulas, their order and tolerances), so that an
+// independent implementation of the rules decides boundary cases the same way; the cheap bounding-circle rejections in front of the exact tests are
 // conservative by a margin far larger than the tolerances.
 #include "model/qa/geometry.h"
 

@@ -1,5 +1,6 @@
 // The fixed numbers and names of SpatialLiDAR-QA (docs/qa_rules.md sections 1-5).
-// Every constant here is part of the contract that shared/tools/check_qa.py checks.
+// Every constant here is part of the rules themselves: a record generated with other values
+// breaks them.
 #pragma once
 
 #include <array>
