@@ -3,6 +3,13 @@
 
 #include <sys/stat.h>
 
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "model/dataset.h"
+
 namespace model {
 
 const char* file_kind_name(mode_t mode) {
@@ -20,6 +27,16 @@ std::string input_problem(const std::string& path, const std::string& what) {
   if (::stat(path.c_str(), &s) != 0) return "";
   if (S_ISREG(s.st_mode) || S_ISFIFO(s.st_mode)) return "";
   return path + ": is " + file_kind_name(s.st_mode) + ", expected " + what;
+}
+
+std::string read_file(const std::string& path) {
+  if (const std::string p = input_problem(path); !p.empty()) throw DataError(p);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw DataError(path + ": cannot open file (" + std::strerror(errno) + ")");
+  std::ostringstream os;
+  os << in.rdbuf();  // an empty file sets os's failbit, which is no error
+  if (in.bad()) throw DataError(path + ": read error");
+  return std::move(os).str();
 }
 
 }  // namespace model

@@ -12,6 +12,10 @@ namespace model {
 // A missing path gives "" too: the caller's open names it.
 std::string input_problem(const std::string& path, const std::string& what = "a file");
 
+// The whole of an input file (text or binary). Throws model::DataError naming the path: not
+// an input (input_problem), cannot be opened (with the system's reason), or a read error.
+std::string read_file(const std::string& path);
+
 // "a folder", "a FIFO", "a character device", ... for a stat() mode.
 const char* file_kind_name(mode_t mode);
 

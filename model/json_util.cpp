@@ -12,16 +12,6 @@
 
 namespace model {
 
-std::string read_text_file(const std::string& path) {
-  if (const std::string p = input_problem(path); !p.empty()) throw std::runtime_error(p);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error(path + ": cannot open (" + std::strerror(errno) + ")");
-  std::ostringstream text;
-  text << in.rdbuf();  // an empty file sets text's failbit, which is no error
-  if (in.bad()) throw std::runtime_error(path + ": read error");
-  return text.str();
-}
-
 std::vector<std::string_view> split_lines(std::string_view text) {
   std::vector<std::string_view> lines;
   for (size_t begin = 0; begin < text.size();) {
@@ -34,12 +24,10 @@ std::vector<std::string_view> split_lines(std::string_view text) {
 }
 
 std::vector<std::string> read_lines(const std::string& path) {
-  const std::string text = read_text_file(path);
+  const std::string text = read_file(path);
   std::vector<std::string> lines;
   for (std::string_view l : split_lines(text)) lines.emplace_back(l);
   return lines;
 }
-
-void write_file_atomically(const std::string& path, const std::string& content) { write_output(path, content); }
 
 }  // namespace model

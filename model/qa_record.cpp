@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <unordered_map>
 
+#include "model/input_file.h"
 #include "model/json_util.h"
 #include "model/output_file.h"
 
@@ -159,7 +160,7 @@ QaRecord qa_from_json_line(const std::string& line, const std::string& where) {
 QaFile read_qa_file(const std::string& path) {
   QaFile f;
   f.path = path;
-  f.bytes = read_text_file(path);
+  f.bytes = read_file(path);
   std::unordered_map<std::string, int> line_of;  // id -> line, so a repeated id is named with both
   const std::vector<std::string_view> lines = split_lines(f.bytes);
   for (int line_no = 1; line_no <= int(lines.size()); ++line_no) {

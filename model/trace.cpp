@@ -7,6 +7,7 @@
 #include <string>
 
 #include "model/json_util.h"
+#include "model/output_file.h"
 #include "model/trace.h"
 
 namespace model {
@@ -383,7 +384,7 @@ std::string traces_to_jsonl(const std::vector<Trace>& traces, TraceLayout layout
 }
 
 void write_traces_jsonl(const std::string& path, const std::vector<Trace>& traces, TraceLayout layout) {
-  write_file_atomically(path, traces_to_jsonl(traces, layout));
+  write_output(path, traces_to_jsonl(traces, layout));
 }
 
 }  // namespace model

@@ -16,6 +16,7 @@
 #include <stdexcept>
 
 #include "model/json_util.h"
+#include "model/output_file.h"
 #include "viz/colormap.h"
 #include "viz/figure_style.h"
 #include "viz/label_placement.h"
@@ -399,7 +400,7 @@ std::string figure_pdf(const Figure& fig) { return paint(fig, make_pdf_canvas(fl
 
 void write_vector_figure(const std::string& path, const Figure& fig, FigureFormat format) {
   if (format == FigureFormat::png) throw std::invalid_argument(path + ": PNG is the GL renderer's (viz/headless.h)");
-  model::write_file_atomically(path, format == FigureFormat::svg ? figure_svg(fig) : figure_pdf(fig));
+  model::write_output(path, format == FigureFormat::svg ? figure_svg(fig) : figure_pdf(fig));
 }
 
 }  // namespace viz

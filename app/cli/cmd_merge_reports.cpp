@@ -9,6 +9,7 @@
 #include "app/cli/commands.h"
 #include "model/analysis/report_merge.h"
 #include "model/io/parsers.h"
+#include "model/input_file.h"
 #include "model/output_file.h"
 
 namespace app {
@@ -30,7 +31,7 @@ int cmd_merge_reports(int argc, char** argv) {
   if (!md_path.empty()) outputs.push_back(md_path);
   model::check_outputs(outputs, paths);
   std::vector<model::EvalReport> shards;
-  for (const std::string& p : paths) shards.push_back(model::shard_report_from_json(model::io::read_file(p), p));
+  for (const std::string& p : paths) shards.push_back(model::shard_report_from_json(model::read_file(p), p));
   const model::EvalReport merged = model::merge_shard_reports(shards, paths);
   const std::string tables = model::report_tables(merged);
   std::printf("%s", tables.c_str());

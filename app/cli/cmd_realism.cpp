@@ -10,6 +10,7 @@
 #include "model/analysis/realism.h"
 #include "model/dataset.h"
 #include "model/json_util.h"
+#include "model/output_file.h"
 #include "viz/headless.h"
 #include "viz/realism_figure.h"
 
@@ -73,7 +74,7 @@ int cmd_realism(int argc, char** argv) {
   const model::RealismReport report = model::compare_realism(sim, real);
   const std::string md = model::realism_markdown(report, sim_root, real_root);
   std::printf("%s", md.c_str());
-  if (args.has("out")) model::write_file_atomically(args.required("out"), md);
+  if (args.has("out")) model::write_output(args.required("out"), md);
   if (args.has("figure")) {
     const viz::Figure fig = viz::build_realism_figure(report, 1400, 1000, "Realism");
     viz::HeadlessRenderer r(fig.width, fig.height);

@@ -13,6 +13,7 @@
 #include <Eigen/Geometry>
 
 #include "model/dataset.h"
+#include "model/input_file.h"
 #include "model/scene.h"
 
 namespace model::io {
@@ -25,9 +26,6 @@ namespace model::io {
 // multiple of the record size and for a non-finite value (naming the point index).
 std::vector<LidarPoint> parse_scan_bin(std::string_view bytes, const std::string& path,
                                        int floats_per_point);
-
-// Whole file into memory; throws DataError when it cannot be opened or read.
-std::string read_file(const std::string& path);
 
 // Points inside a box (BEV oriented rectangle, z within centre +- h/2): how num_lidar_pts is
 // counted from a scan. Points and box in the same frame.

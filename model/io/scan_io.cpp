@@ -12,16 +12,6 @@
 
 namespace model::io {
 
-std::string read_file(const std::string& path) {
-  if (const std::string p = input_problem(path); !p.empty()) throw DataError(p);
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw DataError(path + ": cannot open file (" + std::strerror(errno) + ")");
-  std::ostringstream os;
-  os << in.rdbuf();
-  if (in.bad()) throw DataError(path + ": read error");
-  return std::move(os).str();
-}
-
 std::vector<LidarPoint> parse_scan_bin(std::string_view bytes, const std::string& path, int floats_per_point) {
   static const char* const kFields[] = {"x", "y", "z", "intensity", "ring"};
   if (floats_per_point != 4 && floats_per_point != 5)
@@ -66,7 +56,6 @@ void kitti_points_to_project_frame(std::vector<LidarPoint>& points) {
 namespace model {
 
 using io::parse_scan_bin;
-using io::read_file;
 
 void load_points(Scene& scene) {
   if (scene.scan_path.empty()) throw DataError("scene " + scene.sample_token + ": no scan path");
