@@ -8,7 +8,7 @@ cd "$(dirname "$0")/.."
 
 PACKAGES=(
   cmake ninja-build g++ pkg-config python3
-  libeigen3-dev nlohmann-json3-dev libgtest-dev libbenchmark-dev
+  libeigen3-dev nlohmann-json3-dev libcli11-dev libgtest-dev libbenchmark-dev
   libtorch-dev libopenblas0-pthread          # the network; OpenBLAS or libtorch runs ~10x slower
   libpcl-dev libvtk9-dev                       # PCD I/O + kd-trees, .vtp export
   libimgui-dev libglfw3-dev libosmesa6-dev libgl-dev libspng-dev fonts-dejavu-core

@@ -3,9 +3,12 @@
 # the program loads only for them (net_commands.cpp forwards), so `render`, `sim`, `info`
 # and `qa` start without mapping libtorch. PCD reading (PCL) and .vtp export (VTK) are
 # modules of model/io and viz in the same way (cmake/helpers.cmake: sl_add_module).
-add_library(sl_cli_args STATIC args.cpp dataset_args.cpp)
+# sl_cli_args: the option definitions (options.cpp) and the parser over CLI11 (args.cpp), shared
+# with the studio; CLI11's headers are compiled into args.cpp only.
+find_package(CLI11 REQUIRED CONFIG)
+add_library(sl_cli_args STATIC args.cpp options.cpp dataset_args.cpp)
 target_include_directories(sl_cli_args PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(sl_cli_args PUBLIC sl_model)
+target_link_libraries(sl_cli_args PUBLIC sl_model PRIVATE CLI11::CLI11)
 sl_warnings(sl_cli_args)
 
 add_executable(spatiallidar main.cpp)
