@@ -1,5 +1,6 @@
 // `spatiallidar ask`: one typed question about one keyframe, with the trace summary.
 #include <cstdio>
+#include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
@@ -9,14 +10,23 @@
 
 namespace app {
 
+namespace {
+
+std::vector<OptionDef> ask_options() {
+  return {opt::checkpoint, opt::dataroot, opt::sample.with_help("the keyframe to ask about"), opt::version,
+          opt::format};
+}
+
+}  // namespace
+
 int cmd_ask(int argc, char** argv) {
   Args a(argc, argv,
          "usage: spatiallidar ask [--checkpoint ckpt] --dataroot D --sample TOKEN \"question\" [--version V]\n"
          "         [--format nuscenes|kitti]\n"
          "Answers one question (e.g. \"What is in front of the car at (3.25, -10.50)?\") with the\n"
-         "shipped model by default; words outside the vocabulary are named, not guessed.\n");
+         "shipped model by default; words outside the vocabulary are named, not guessed.\n",
+         ask_options(), "QUESTION");
   if (a.answered_help()) return 0;
-  a.reject_unknown({"checkpoint", "dataroot", "sample", "version", "format"});
   if (a.positional().size() != 1) throw UsageError("expected exactly one question (quote it)");
   const std::string question = a.positional()[0];
   auto session = model::InferenceSession::load(a.get("checkpoint", model::default_checkpoint_path()));

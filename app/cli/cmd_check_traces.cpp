@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
+#include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
@@ -18,6 +19,15 @@ long line_of(const model::TraceProblem& p) {
   const auto colon = p.where.rfind(':');
   return colon == std::string::npos ? 0 : std::atol(p.where.c_str() + colon + 1);
 }
+std::vector<OptionDef> check_traces_options() {
+  return {opt::traces.with_help("the traces file to check"),
+          opt::qa.with_help("QA records: every qa_id must be one of them (once)"),
+          opt::dataroot.with_help("dataset root: token centres and coordinates must lie inside their scan"),
+          opt::format,
+          opt::version,
+          path_option("expand", "OUT", "write the records self-contained (no scan blocks) when there is no problem")};
+}
+
 }  // namespace
 
 int cmd_check_traces(int argc, char** argv) {
@@ -29,9 +39,9 @@ int cmd_check_traces(int argc, char** argv) {
          "--qa that every qa_id is a record of Q (once); with --dataroot that the token centres and\n"
          "coordinates lie inside their scan. Prints each problem as file:line: field: expected, and\n"
          "exits 1 when there is one. --expand writes the file's records self-contained (no scan\n"
-         "blocks) to OUT when there is no problem.\n");
+         "blocks) to OUT when there is no problem.\n",
+         check_traces_options());
   if (a.answered_help()) return 0;
-  a.reject_unknown({"traces", "qa", "dataroot", "format", "version", "expand"});
   const std::string path = a.required("traces");
   if (auto out = a.maybe("expand")) model::check_outputs({*out}, {path, a.get("qa", "")});
   model::TraceReadResult r = model::check_traces_file(path);

@@ -35,6 +35,24 @@ void check_split_has_records(const std::vector<model::QaRecord>& records, const 
                            (held.empty() ? std::string("none") : held) + "); pass --split all to evaluate every record");
 }
 
+std::vector<OptionDef> eval_options() {
+  return {opt::dataroot,
+          opt::qa,
+          opt::out.with_help("the report (JSON) to write"),
+          opt::checkpoint,
+          opt::split.with_help("which records to evaluate (default val)"),
+          opt::traces.with_help("write a trace per query here (docs/traces.md)"),
+          opt::limit.with_help("evaluate at most N records (0 = all)"),
+          opt::threads.with_help("worker threads (default: OMP_NUM_THREADS, else every core)"),
+          opt::md.with_help("the tables as Markdown"),
+          opt::version,
+          opt::format,
+          opt::quiet,
+          opt::shard.with_help("evaluate the i-th (0-based) of n contiguous blocks of the scans"),
+          real_option("seed-min-fg", "P", "NMS seeds only from point tokens with foreground probability >= P", 0, 1,
+                      false, true)};
+}
+
 }  // namespace
 
 int cmd_eval(int argc, char** argv) {
@@ -51,12 +69,9 @@ int cmd_eval(int argc, char** argv) {
          "combines the n shard reports into the unsharded tables.\n"
          "--seed-min-fg P overrides the checkpoint's foreground seed gate (docs/model.md): NMS seeds\n"
          "only from point tokens with a foreground probability >= P; 0 = the paper's seeds.\n",
-         {"quiet"});
+         eval_options());
   if (a.answered_help()) return 0;
-  a.reject_unknown({"dataroot", "qa", "out", "checkpoint", "split", "traces", "limit", "threads", "md", "version",
-                    "format", "quiet", "shard", "seed-min-fg"});
   const std::string split = a.get("split", "val");
-  if (split != "val" && split != "train" && split != "all") throw UsageError("--split must be val, train or all");
   const std::string ckpt = a.get("checkpoint", model::default_checkpoint_path());
   const std::string out = a.required("out");
   const std::string qa_path = a.required("qa");
@@ -71,11 +86,7 @@ int cmd_eval(int argc, char** argv) {
   auto records = model::read_qa_jsonl(qa_path);
   check_split_has_records(records, split, qa_path);
   auto session = model::InferenceSession::load(ckpt);
-  if (a.has("seed-min-fg")) {
-    const double p = a.get_double("seed-min-fg", 0);
-    if (!(p >= 0 && p < 1)) throw UsageError("--seed-min-fg must be a probability in [0, 1)");
-    session.set_seed_min_fg(static_cast<float>(p));
-  }
+  if (a.has("seed-min-fg")) session.set_seed_min_fg(static_cast<float>(a.get_double("seed-min-fg", 0)));
   const model::LoadOptions lo = dataset_options(a);
   auto ds = model::load_dataset(lo);
   std::vector<std::string> inputs = model::dataset_inputs(ds);

@@ -2,6 +2,7 @@
 // ParaView: point arrays height, intensity, a_i, beta_i; proposals with alpha; boxes as lines.
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
@@ -23,19 +24,23 @@ const char* kUsage =
     "Writes one VTK XML PolyData file that ParaView opens: the scan points (kind 0), the\n"
     "point tokens c_i (kind 1), proposal centres p_j (kind 2) and seeds o_j (kind 3) as\n"
     "vertices with the arrays height, intensity, a_i, beta_i, alpha; the boxes as lines\n"
-    "(12 edges and a heading tick each; cell arrays box_class, box_index).\n"
-    "  --dataroot D     dataset root (--format nuscenes|kitti|pcd, --version V as for `info`)\n"
-    "  --sample TOKEN   the keyframe (default: the trace's sample, else the first keyframe)\n"
-    "  --traces T --id ID  the trace of record ID (docs/traces.md) to attach\n"
-    "  --out FILE       the .vtp to write\n";
+    "(12 edges and a heading tick each; cell arrays box_class, box_index).\n";
+
+std::vector<OptionDef> export_vtp_options() {
+  return {opt::dataroot,
+          opt::format,
+          opt::version,
+          opt::sample.with_help("the keyframe (default: the trace's sample, else the first keyframe)"),
+          opt::traces.with_help("traces JSONL (docs/traces.md) holding the trace of record --id"),
+          text_option("id", "ID", "the QA id whose trace to attach (with --traces)"),
+          opt::out.with_help("the .vtp to write")};
+}
 
 }  // namespace
 
 int cmd_export_vtp(int argc, char** argv) {
-  Args args(argc, argv, kUsage);
+  Args args(argc, argv, kUsage, export_vtp_options());
   if (args.answered_help()) return 0;
-  args.reject_unknown({"dataroot", "format", "version", "sample", "traces", "id", "out"});
-  args.reject_positional();
   if (args.has("traces") != args.has("id")) throw UsageError("--traces and --id go together");
   const std::string out = args.required("out");
 #ifndef SL_HAVE_VTK

@@ -10,6 +10,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/dataset_args.h"
 #include "model/dataset.h"
 
 namespace app {
@@ -22,12 +23,12 @@ const char* kUsage =
     "(docs/qa_rules.md section 1: mapped class, num_lidar_pts >= 5, |x|,|y| <= 54 m), points per scan\n"
     "(min / median / max; reads every scan unless --no-points) and every problem found.\n"
     "Exits 1 on a fatal problem (not a dataroot, missing table, unreadable JSON); keyframes\n"
-    "that were skipped are listed with the reason and do not change the exit code.\n"
-    "\n"
-    "  --dataroot D   dataset root (nuScenes: holds the version folder, e.g. v1.0-mini/)\n"
-    "  --format F     nuscenes (default), kitti or pcd\n"
-    "  --version V    nuScenes table folder; found by itself when the dataroot holds one\n"
-    "  --no-points    do not read the scans (no points-per-scan line, no scan checks)\n";
+    "that were skipped are listed with the reason and do not change the exit code.\n";
+
+std::vector<OptionDef> info_options() {
+  return {opt::dataroot, opt::format, opt::version,
+          switch_option("no-points", "do not read the scans (no points-per-scan line, no scan checks)")};
+}
 
 constexpr int kMinPoints = 5;     // docs/qa_rules.md section 1 [paper]
 constexpr double kRange = 54.0;   // docs/qa_rules.md section 1 [ours]
@@ -40,20 +41,9 @@ bool eligible(const model::Box& b) {
 }  // namespace
 
 int cmd_info(int argc, char** argv) {
-  Args args(argc, argv, kUsage, {"no-points"});
+  Args args(argc, argv, kUsage, info_options());
   if (args.answered_help()) return 0;
-  args.reject_unknown({"dataroot", "format", "version", "no-points"});
-  args.reject_positional();
-  model::LoadOptions opt;
-  opt.dataroot = args.required("dataroot");
-  try {
-    opt.format = model::parse_format(args.get("format", "nuscenes"));
-  } catch (const model::DataError& e) {
-    throw UsageError(e.what());
-  }
-  opt.version = args.get("version", "");
-
-  model::Dataset ds = model::load_dataset(opt);
+  model::Dataset ds = model::load_dataset(dataset_options(args));
 
   std::printf("dataroot   %s\n", ds.dataroot.c_str());
   std::printf("format     %s", model::format_name(ds.format));

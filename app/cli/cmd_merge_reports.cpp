@@ -19,9 +19,10 @@ int cmd_merge_reports(int argc, char** argv) {
          "Combines the reports of `eval --shard i/n` (i = 0..n-1, any order) into the report of the\n"
          "unsharded run: the same counts, accuracies, failure taxonomy, PRL ceiling, mean errors and\n"
          "medians. Latency and memory are listed per shard. Refuses shards of different runs, a shard\n"
-         "given twice and a missing shard.\n");
+         "given twice and a missing shard.\n",
+         {opt::out.with_help("the merged report (JSON) to write"), opt::md.with_help("the merged tables as Markdown")},
+         "SHARD");
   if (a.answered_help()) return 0;
-  a.reject_unknown({"out", "md"});
   const std::string out = a.required("out");
   const std::string md_path = a.get("md", "");
   const std::vector<std::string>& paths = a.positional();

@@ -1,6 +1,7 @@
 // `spatiallidar pretrain-encoder`: segmentation pretraining of the point encoder on the
 // per-point labels the simulator writes (nuScenes lidarseg layout).
 #include <cstdio>
+#include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
@@ -10,6 +11,26 @@
 
 namespace app {
 
+namespace {
+
+std::vector<OptionDef> pretrain_options() {
+  return {opt::dataroot,
+          opt::out.with_help("the encoder checkpoint to write"),
+          opt::config,
+          opt::tiny,
+          opt::split.with_help("which keyframes to train on (default train)"),
+          opt::epochs.with_help("passes over the keyframes (default 2)"),
+          real_option("lr", "RATE", "peak learning rate (default 1e-3)", 0, 1, true, false),
+          opt::max_steps,
+          opt::time_budget,
+          opt::threads.with_help("worker threads (default 2)"),
+          opt::log,
+          opt::version,
+          opt::quiet};
+}
+
+}  // namespace
+
 int cmd_pretrain_encoder(int argc, char** argv) {
   Args a(argc, argv,
          "usage: spatiallidar pretrain-encoder --dataroot D --out encoder.ckpt [--config default|tiny|cfg.json]\n"
@@ -17,10 +38,8 @@ int cmd_pretrain_encoder(int argc, char** argv) {
          "         [--threads 2] [--log F] [--version V]\n"
          "Trains the PTv3-style encoder and its segmentation head on the keyframes' per-point labels\n"
          "(lidarseg); the result initialises `spatiallidar train --encoder`.\n",
-         {"tiny", "quiet"});
+         pretrain_options());
   if (a.answered_help()) return 0;
-  a.reject_unknown({"dataroot", "out", "config", "tiny", "split", "epochs", "lr", "max-steps", "time-budget",
-                    "threads", "log", "version", "quiet"});
   model::NetConfig cfg = model::load_config(a.has("tiny") ? "tiny" : a.get("config", "default"));
   model::PretrainOptions opt;
   opt.out = a.required("out");

@@ -3,9 +3,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/dataset_args.h"
 #include "model/dataset.h"
 #include "model/output_file.h"
 #include "model/progress.h"
@@ -23,34 +25,27 @@ const char* kUsage =
     "balancing per split) for every LIDAR_TOP keyframe and writes them as JSONL, sorted by\n"
     "(scene, timestamp, sample token), then task, then k. The output does not depend on --jobs,\n"
     "and the files of --shard 0/n .. n-1/n concatenate to the unsharded file. Nothing is\n"
-    "written unless the whole run succeeds.\n"
-    "\n"
-    "  --dataroot DIR   dataset root (nuScenes layout: holds the version folder; or KITTI object)\n"
-    "  --version V      nuScenes table folder (found by itself when the dataroot holds one)\n"
-    "  --format F       nuscenes (default) or kitti\n"
-    "  --out FILE       QA JSONL to write\n"
-    "  --seed S         run seed of every draw and of the balancing (default 0)\n"
-    "  --jobs N         worker threads (default 1)\n"
-    "  --shard i/n      only the i-th (0-based) of n contiguous blocks of keyframes\n"
-    "  --stats FILE.md  statistics in Markdown, and the same as JSON in FILE.json\n"
-    "\n"
-    "caps per keyframe (docs/qa_rules.md section 6 defaults):\n"
-    "  --localization N                classes drawn among those that pass (1)\n"
-    "  --object-identification N       isolated objects drawn (1) ...\n"
-    "  --object-identification-prob P  ... in a keyframe drawn with probability P (0.25)\n"
-    "  --single-step N                 valid pairs drawn (1)\n"
-    "  --multi-step N                  valid chains drawn (1)\n"
-    "  --maneuver N                    maneuvers drawn, at most 3 (1)\n"
-    "  --no-balance                    keep every maneuver record (breaks docs/qa_rules.md balance)\n"
-    "  --all-items                     every valid item of every task (dense training QA; the\n"
-    "                                  maneuver balance still applies unless --no-balance)\n";
+    "written unless the whole run succeeds. The caps per keyframe default to docs/qa_rules.md\n"
+    "section 6.\n";
 
-int cap(const Args& a, const char* flag, long fallback, long max) {
-  const long v = a.get_int(flag, fallback);
-  if (v < 0 || v > max)
-    throw UsageError(std::string("--") + flag + " must be in 0.." + std::to_string(max) + ", got " +
-                     std::to_string(v));
-  return static_cast<int>(v);
+std::vector<OptionDef> qa_options() {
+  return {opt::dataroot.with_help("dataset root (nuScenes layout: holds the version folder; or KITTI object)"),
+          opt::version,
+          opt::format.with_choices({"nuscenes", "kitti"}),
+          opt::out.with_help("QA JSONL to write"),
+          opt::seed.with_help("run seed of every draw and of the balancing (default 0)"),
+          opt::jobs,
+          opt::shard.with_help("only the i-th (0-based) of n contiguous blocks of keyframes"),
+          path_option("stats", "FILE.md", "statistics in Markdown, and the same as JSON in FILE.json"),
+          int_option("localization", "N", "cap: classes drawn among those that pass (1)", 0, model::kNumClasses),
+          int_option("object-identification", "N", "cap: isolated objects drawn (1) ...", 0, 1000),
+          real_option("object-identification-prob", "P", "... in a keyframe drawn with probability P (0.25)", 0, 1),
+          int_option("single-step", "N", "cap: valid pairs drawn (1)", 0, 100000),
+          int_option("multi-step", "N", "cap: valid chains drawn (1)", 0, 100000),
+          int_option("maneuver", "N", "cap: maneuvers drawn (1)", 0, model::kNumManeuvers),
+          switch_option("no-balance", "keep every maneuver record (breaks docs/qa_rules.md balance)"),
+          switch_option("all-items", "every valid item of every task (dense training QA; the maneuver balance "
+                                     "still applies unless --no-balance)")};
 }
 
 std::string stats_json_path(const std::string& md) {
@@ -62,29 +57,16 @@ std::string stats_json_path(const std::string& md) {
 }  // namespace
 
 int cmd_qa(int argc, char** argv) {
-  Args args(argc, argv, kUsage, {"no-balance", "all-items"});
+  Args args(argc, argv, kUsage, qa_options());
   if (args.answered_help()) return 0;
-  args.reject_unknown({"dataroot", "version", "format", "out", "seed", "jobs", "shard", "stats", "localization",
-                       "object-identification", "object-identification-prob", "single-step", "multi-step",
-                       "maneuver", "no-balance", "all-items"});
-  args.reject_positional();
 
-  model::LoadOptions load;
-  load.dataroot = args.required("dataroot");
+  const model::LoadOptions load = dataset_options(args);
   const std::string out = args.required("out");
-  const std::string format = args.get("format", "nuscenes");
-  if (format == "nuscenes") load.format = model::DataFormat::nuscenes;
-  else if (format == "kitti") load.format = model::DataFormat::kitti;
-  else throw UsageError("unknown --format '" + format + "' (expected nuscenes or kitti)");
-  load.version = args.get("version", "");
 
   model::QaRunOptions run;
   model::QaOptions& qa = run.qa;
-  const long seed = args.get_int("seed", 0);
-  if (seed < 0) throw UsageError("--seed must be >= 0");
-  qa.seed = static_cast<uint64_t>(seed);
+  qa.seed = static_cast<uint64_t>(args.get_int("seed", 0));
   run.jobs = static_cast<int>(args.get_int("jobs", 1));
-  if (run.jobs < 1 || run.jobs > 256) throw UsageError("--jobs must be in 1..256");
   if (auto s = args.maybe("shard")) {
     try {
       run.shard = model::parse_shard(*s);
@@ -92,14 +74,12 @@ int cmd_qa(int argc, char** argv) {
       throw UsageError(std::string("--") + e.what());
     }
   }
-  qa.localization = cap(args, "localization", qa.localization, model::kNumClasses);
-  qa.object_identification = cap(args, "object-identification", qa.object_identification, 1000);
+  qa.localization = static_cast<int>(args.get_int("localization", qa.localization));
+  qa.object_identification = static_cast<int>(args.get_int("object-identification", qa.object_identification));
   qa.object_identification_prob = args.get_double("object-identification-prob", qa.object_identification_prob);
-  if (!(qa.object_identification_prob >= 0.0 && qa.object_identification_prob <= 1.0))
-    throw UsageError("--object-identification-prob must be in [0, 1]");
-  qa.single_step = cap(args, "single-step", qa.single_step, 100000);
-  qa.multi_step = cap(args, "multi-step", qa.multi_step, 100000);
-  qa.maneuver = cap(args, "maneuver", qa.maneuver, model::kNumManeuvers);
+  qa.single_step = static_cast<int>(args.get_int("single-step", qa.single_step));
+  qa.multi_step = static_cast<int>(args.get_int("multi-step", qa.multi_step));
+  qa.maneuver = static_cast<int>(args.get_int("maneuver", qa.maneuver));
   qa.balance_maneuvers = !args.has("no-balance");
   if (args.has("all-items")) {  // every valid item: the caps at their largest
     qa.localization = model::kNumClasses;

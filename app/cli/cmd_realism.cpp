@@ -25,14 +25,17 @@ const char* kUsage =
     "histograms, the share of points inside annotated boxes, the share of points above the\n"
     "ground (5th percentile of z per 4 m cell + 0.3 m) in no box, points per object against\n"
     "distance (car, pedestrian, barrier). Each statistic of D2 (median over its keyframes) is\n"
-    "checked against the 5-95 % band of the same statistic over the keyframes of D1.\n"
-    "\n"
-    "  --sim D1            the simulated dataroot (at least 50 keyframes for a useful band)\n"
-    "  --real D2           the real dataroot\n"
-    "  --out FILE          write the report as markdown (the table is printed either way)\n"
-    "  --figure FILE       draw the distributions to PNG (headless); no points are drawn\n"
-    "  --max-sim N         use the first N keyframes of D1 (default: all)\n"
-    "  --sim-format F, --real-format F   nuscenes (default), kitti or pcd\n";
+    "checked against the 5-95 % band of the same statistic over the keyframes of D1.\n";
+
+std::vector<OptionDef> realism_options() {
+  return {path_option("sim", "D1", "the simulated dataroot (at least 50 keyframes for a useful band)"),
+          path_option("real", "D2", "the real dataroot"),
+          opt::out.with_help("write the report as markdown (the table is printed either way)"),
+          path_option("figure", "FILE", "draw the distributions to PNG (headless); no points are drawn"),
+          int_option("max-sim", "N", "use the first N keyframes of D1 (0, the default: all)", 0, kNoUpperBound),
+          opt::format.with_help("layout of D1 (default nuscenes)").renamed("sim-format"),
+          opt::format.with_help("layout of D2 (default nuscenes)").renamed("real-format")};
+}
 
 std::vector<model::KeyframeRealism> measure_all(const std::string& root, const std::string& format, long max_n) {
   model::LoadOptions lo;
@@ -59,13 +62,10 @@ std::vector<model::KeyframeRealism> measure_all(const std::string& root, const s
 }  // namespace
 
 int cmd_realism(int argc, char** argv) {
-  Args args(argc, argv, kUsage);
+  Args args(argc, argv, kUsage, realism_options());
   if (args.answered_help()) return 0;
-  args.reject_unknown({"sim", "real", "out", "figure", "max-sim", "sim-format", "real-format"});
-  args.reject_positional();
   const std::string sim_root = args.required("sim"), real_root = args.required("real");
   const long max_sim = args.get_int("max-sim", 0);
-  if (max_sim < 0) throw UsageError("--max-sim must be a non-negative integer");
   const auto sim = measure_all(sim_root, args.get("sim-format", "nuscenes"), max_sim);
   const auto real = measure_all(real_root, args.get("real-format", "nuscenes"), 0);
   if (sim.size() < 50)

@@ -51,23 +51,32 @@ const char* kUsage =
     "        qa (question/answer, reference/target boxes, relation arrows, truth vs prediction),\n"
     "        scores (a_i over the point tokens), alpha (proposals, j*, NMS radius),\n"
     "        beta (zoom on N_ref: beta_i, p~, p^, the true centre), composite (2x2 of qa..beta).\n"
-    "\n"
-    "  --dataroot D      dataset root; --format nuscenes|kitti|pcd, --version V as for `info`\n"
-    "  --sample TOKEN    keyframe to draw (default: the QA record's, else the first keyframe)\n"
-    "  --qa FILE --id ID the QA record (needed by qa and composite; names the trace)\n"
-    "  --traces T        traces JSONL (docs/traces.md) holding the record's trace\n"
-    "  --checkpoint C    compute the trace now with the network ('default' = shipped model)\n"
-    "  --figure KIND     figure kind (a recipe's \"figure\" is used when absent)\n"
-    "  --size N          width = height in pixels (default 1024; overrides the recipe)\n"
-    "  --coloring height|intensity, --extent M (half-width in metres), --title TEXT\n"
-    "  --ids FILE        batch: one QA id per line (sample tokens when there is no --qa);\n"
-    "                    blank lines and '#' comments are skipped\n"
-    "  --recipe R        figure recipe JSON (see viz/recipe.h): extent, size, colormaps,\n"
-    "                    per-sample or shared normalisation, top-k masking, layers, titles\n"
-    "  --out PATH        the figure file: .png, .svg or .pdf (single), or the output folder (batch)\n"
-    "  --jobs N          batch worker threads (default 1)\n"
-    "  --shard i/n       batch: only the i-th contiguous block (0-based) of the list's scans, so\n"
-    "                    each scan is loaded (and encoded, with --checkpoint) by one shard\n";
+    "A batch (--ids) reads one QA id per line (sample tokens when there is no --qa); blank lines\n"
+    "and '#' comments are skipped. A recipe (viz/recipe.h) sets extent, size, colormaps, per-sample\n"
+    "or shared normalisation, top-k masking, layers and titles; the flags override it.\n";
+
+std::vector<OptionDef> render_options() {
+  return {opt::dataroot,
+          opt::format,
+          opt::version,
+          opt::sample.with_help("keyframe to draw (default: the QA record's, else the first keyframe)"),
+          opt::qa.with_help("QA records (needed by qa and composite; --id names the record and its trace)"),
+          text_option("id", "ID", "the QA record to draw"),
+          opt::traces.with_help("traces JSONL (docs/traces.md) holding the record's trace"),
+          opt::checkpoint.with_help("compute the trace now with the network ('default' = shipped model)"),
+          choice_option("figure", "figure kind (a recipe's \"figure\" is used when absent)",
+                        {"scene", "qa", "scores", "alpha", "beta", "composite"}),
+          opt::out.with_help("the figure file: .png, .svg or .pdf (single), or the output folder (batch)", "PATH"),
+          int_option("size", "N", "width = height in pixels (default 1024; overrides the recipe)", 64, 8192),
+          choice_option("coloring", "point colours", {"height", "intensity"}),
+          real_option("extent", "M", "half-width of the view in metres (0 = the default)", 0, 500),
+          text_option("title", "TEXT", "figure title (a template, as in a recipe)"),
+          path_option("ids", "FILE", "batch: one QA id per line (sample tokens when there is no --qa)"),
+          path_option("recipe", "R", "figure recipe JSON (viz/recipe.h)"),
+          opt::jobs.with_help("batch worker threads (default 1)"),
+          opt::shard.with_help("batch: only the i-th contiguous block (0-based) of the list's scans, so each scan is "
+                               "loaded (and encoded, with --checkpoint) by one shard")};
+}
 
 struct Job {
   std::string id;          // QA id or sample token
@@ -107,28 +116,15 @@ viz::Recipe recipe_from(const Args& args) {
   viz::Recipe recipe;
   if (args.has("recipe")) recipe = viz::read_recipe(args.required("recipe"));
   if (args.has("figure")) {
-    const auto k = viz::figure_kind_from_name(args.required("figure"));
-    if (!k) throw UsageError("unknown --figure '" + args.required("figure") + "' (scene, qa, scores, alpha, beta, composite)");
-    recipe.kind = *k;
+    recipe.kind = viz::figure_kind_from_name(args.required("figure")).value();  // one of the option's choices
   } else if (!recipe.kind_set) {
     throw UsageError("missing --figure KIND (or a recipe with \"figure\")");
   }
   viz::FigureOptions& opt = recipe.options;
-  if (args.has("size")) {
-    const long s = args.get_int("size", 1024);
-    if (s < 64 || s > 8192) throw UsageError("--size must be 64..8192");
-    opt.width = opt.height = int(s);
-  }
-  if (args.has("coloring")) {
-    const std::string c = args.required("coloring");
-    if (c != "height" && c != "intensity") throw UsageError("--coloring must be height or intensity");
-    opt.coloring = c == "height" ? viz::PointColoring::height : viz::PointColoring::intensity;
-  }
-  if (args.has("extent")) {
-    const double e = args.get_double("extent", 0);
-    if (e < 0 || e > 500) throw UsageError("--extent must be 0 (default) to 500 metres, as in a recipe");
-    opt.extent_m = float(e);
-  }
+  if (args.has("size")) opt.width = opt.height = int(args.get_int("size", 1024));
+  if (args.has("coloring"))
+    opt.coloring = args.required("coloring") == "height" ? viz::PointColoring::height : viz::PointColoring::intensity;
+  if (args.has("extent")) opt.extent_m = float(args.get_double("extent", 0));
   if (args.has("title")) recipe.title_template = args.required("title");
   return recipe;
 }
@@ -421,11 +417,8 @@ void render_jobs(const std::vector<Job>& jobs, const RenderInputs& in, const viz
 }  // namespace
 
 int cmd_render(int argc, char** argv) {
-  Args args(argc, argv, kUsage);
+  Args args(argc, argv, kUsage, render_options());
   if (args.answered_help()) return 0;
-  args.reject_unknown({"dataroot", "format", "version", "sample", "qa", "id", "traces", "checkpoint", "figure", "out",
-                       "size", "ids", "recipe", "jobs", "coloring", "extent", "title", "shard"});
-  args.reject_positional();
   if (args.has("traces") && args.has("checkpoint")) throw UsageError("give --traces or --checkpoint, not both");
   if (args.has("ids") && (args.has("id") || args.has("sample")))
     throw UsageError("--ids renders a batch; do not combine it with --id or --sample");
@@ -436,7 +429,7 @@ int cmd_render(int argc, char** argv) {
   // A single figure's format, before any data is read (an unknown extension is refused here).
   const bool single_png = !batch && format_of(out, "--out") == viz::FigureFormat::png;
   viz::Recipe recipe = recipe_from(args);
-  const int jobs_n = int(std::clamp(args.get_int("jobs", 1), 1L, 64L));
+  const int jobs_n = int(args.get_int("jobs", 1));
 
   PhaseTimer phase;
   phase("process start");

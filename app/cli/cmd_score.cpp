@@ -1,6 +1,7 @@
 // `spatiallidar score`: the paper's tables, the failure taxonomy and the PRL ceiling for a
 // traces file, by the same code that `eval` reports with (model/analysis/eval_report.h).
 #include <cstdio>
+#include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
@@ -11,6 +12,21 @@
 
 namespace app {
 
+namespace {
+
+std::vector<OptionDef> score_options() {
+  return {opt::traces.with_help("the traces to score (docs/traces.md)"),
+          opt::qa.with_help("their QA records"),
+          opt::out.with_help("the report (JSON) to write"),
+          opt::md,
+          opt::split.with_help("which records to score (default all)"),
+          opt::dataroot.with_help("dataset root: the failure taxonomy takes the target boxes"),
+          opt::format,
+          opt::version};
+}
+
+}  // namespace
+
 int cmd_score(int argc, char** argv) {
   Args a(argc, argv,
          "usage: spatiallidar score --traces T --qa Q --out report.json [--md report.md] [--split val|train|all]\n"
@@ -18,13 +34,11 @@ int cmd_score(int argc, char** argv) {
          "Scores any model's traces (docs/traces.md) against their QA records: accuracy within 0.5/1/2 m,\n"
          "exact match, the failure taxonomy and the PRL ceiling, the same tables `eval` prints. With\n"
          "--dataroot the taxonomy takes the target boxes (as eval does); without, the 2 m rule around the\n"
-         "target centre. Latency comes from the traces' timing_ms. --split (default all) picks records.\n");
+         "target centre. Latency comes from the traces' timing_ms. --split (default all) picks records.\n",
+         score_options());
   if (a.answered_help()) return 0;
-  a.reject_unknown({"traces", "qa", "out", "md", "split", "dataroot", "format", "version"});
   model::ScoreOptions opt;
   opt.split = a.get("split", "all");
-  if (opt.split != "val" && opt.split != "train" && opt.split != "all")
-    throw UsageError("--split must be val, train or all");
   const std::string traces_path = a.required("traces");
   const std::string qa_path = a.required("qa");
   std::vector<std::string> outputs{a.required("out")};

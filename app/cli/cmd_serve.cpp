@@ -3,6 +3,7 @@
 #include <cstdio>
 #include <iostream>
 #include <string>
+#include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
@@ -21,6 +22,11 @@ void reply(const std::string& line) {
   std::fflush(stdout);
 }
 
+std::vector<OptionDef> serve_options() {
+  return {opt::checkpoint, opt::dataroot.with_help("dataset root a request's lidar_path is read under"), opt::format,
+          opt::version};
+}
+
 }  // namespace
 
 int cmd_serve(int argc, char** argv) {
@@ -28,9 +34,9 @@ int cmd_serve(int argc, char** argv) {
          "usage: spatiallidar serve [--checkpoint ckpt] [--dataroot D [--format F] [--version V]]\n"
          "Answers backend-protocol requests (docs/backend.md: hello, encode, answer) read as JSON lines\n"
          "from stdin, one reply line each on stdout, until stdin closes. A sample is found by its\n"
-         "lidar_path under --dataroot, or comes with its points inline.\n");
+         "lidar_path under --dataroot, or comes with its points inline.\n",
+         serve_options());
   if (a.answered_help()) return 0;
-  a.reject_unknown({"checkpoint", "dataroot", "format", "version"});
   auto session = model::InferenceSession::load(a.get("checkpoint", model::default_checkpoint_path()));
   std::string dataroot;
   std::string dataset = "nuscenes";

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
@@ -19,33 +20,30 @@ const char* kUsage =
     "Simulates N procedural urban scenes of K keyframes each (0.5 s apart) seen by a 32-beam\n"
     "LIDAR_TOP model and writes them as a nuScenes-layout dataroot: DIR/v1.0-sim/*.json,\n"
     "DIR/samples/LIDAR_TOP/*.pcd.bin, DIR/lidarseg/v1.0-sim/*_lidarseg.bin and\n"
-    "DIR/v1.0-sim/split.json (train/val by scene). The output is identical for the same seed.\n"
-    "\n"
-    "  --out DIR           output dataroot (must be empty or missing unless --force)\n"
-    "  --scenes N          number of scenes (default 10)\n"
-    "  --frames K          keyframes per scene (default 10)\n"
-    "  --seed S            random seed, a non-negative integer (default 1)\n"
-    "  --val-fraction F    share of scenes in the val split (default 0.2)\n"
-    "  --force             write into a non-empty DIR, replacing an earlier simulation there\n"
-    "  --quiet             no progress on stderr\n";
+    "DIR/v1.0-sim/split.json (train/val by scene). The output is identical for the same seed.\n";
+
+std::vector<OptionDef> sim_options() {
+  return {opt::out.with_help("output dataroot (must be empty or missing unless --force)", "DIR"),
+          int_option("scenes", "N", "number of scenes (default 10)", 1, 100000),
+          int_option("frames", "K", "keyframes per scene (default 10)", 1, 10000),
+          opt::seed.with_help("random seed (default 1)"),
+          real_option("val-fraction", "F", "share of scenes in the val split (default 0.2)", 0, 1),
+          switch_option("force", "write into a non-empty DIR, replacing an earlier simulation there"),
+          opt::quiet.with_help("no progress on stderr")};
+}
 
 }  // namespace
 
 int cmd_sim(int argc, char** argv) {
-  Args args(argc, argv, kUsage, {"force", "quiet"});
+  Args args(argc, argv, kUsage, sim_options());
   if (args.answered_help()) return 0;
-  args.reject_unknown({"out", "scenes", "frames", "seed", "val-fraction", "force", "quiet"});
   model::SimOptions o;
   o.out_dir = args.required("out");
   o.scenes = static_cast<int>(args.get_int("scenes", 10));
   o.frames = static_cast<int>(args.get_int("frames", 10));
-  const long seed = args.get_int("seed", 1);
-  if (seed < 0) throw UsageError("--seed must be a non-negative integer");
-  o.seed = static_cast<uint64_t>(seed);
+  o.seed = static_cast<uint64_t>(args.get_int("seed", 1));
   o.val_fraction = args.get_double("val-fraction", 0.2);
   o.force = args.has("force");
-  if (o.scenes <= 0 || o.frames <= 0) throw UsageError("--scenes and --frames must be positive");
-  if (!(o.val_fraction >= 0 && o.val_fraction <= 1)) throw UsageError("--val-fraction must be in [0, 1]");
   model::Progress bar("sim", int64_t{o.scenes} * o.frames, "keyframes",
                       !args.has("quiet") && model::Progress::stderr_is_terminal());
   const model::SimSummary sum = model::simulate_dataset(o, [&](int done, int) { bar.update(done); });

@@ -1,6 +1,7 @@
 // `spatiallidar train`: trains SpatialLiDAR-LM on a dataroot and its QA records.
 #include <csignal>
 #include <cstdio>
+#include <vector>
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
@@ -16,6 +17,36 @@ namespace {
 // A signal handler can only set a flag of static storage; the loop polls it after each step.
 volatile std::sig_atomic_t g_stop_signal = 0;
 void on_stop_signal(int sig) { g_stop_signal = sig; }
+
+std::vector<OptionDef> train_options() {
+  std::vector<std::string> variants;  // every model::Variant, by name
+  for (int i = 0; i <= static_cast<int>(model::Variant::prl_keype_hops_offset); ++i)
+    variants.push_back(model::variant_name(static_cast<model::Variant>(i)));
+  return {opt::dataroot,
+          opt::qa,
+          opt::out.with_help("the checkpoint to write"),
+          choice_option("variant", "the model variant (default: the config's)", variants),
+          opt::config,
+          opt::tiny,
+          path_option("encoder", "FILE", "a pretrained encoder (spatiallidar pretrain-encoder)"),
+          path_option("init", "FILE", "start from a trained model of any variant"),
+          path_option("resume", "FILE", "continue the run of this checkpoint exactly"),
+          opt::split.with_help("which QA records to train on (default train)"),
+          opt::epochs.with_help("passes over the data (default: the config's)"),
+          opt::max_steps,
+          opt::time_budget,
+          opt::threads.with_help("worker threads (default 2)"),
+          int_option("save-every", "N", "save a checkpoint every N steps (default 100)", 1, 1e9),
+          int_option("log-every", "N", "log progress every N steps (default 10)", 1, 1e9),
+          opt::log,
+          opt::seed.with_help("random seed (default: the config's)"),
+          path_option("export", "FILE", "also write the trained weights alone here"),
+          opt::version,
+          opt::format,
+          opt::quiet,
+          switch_option("allow-other-build", "resume a checkpoint saved by another build"),
+          text_option("augment", "SPEC", "point augmentation: on, or dropout=,jitter=,scale=lo:hi,offset=,thin=p:n")};
+}
 
 }  // namespace
 
@@ -39,18 +70,10 @@ int cmd_train(int argc, char** argv) {
          "lacks (the offset head of prl_keype_offset) start as initialised; schedule and optimiser\n"
          "start fresh.\n"
          "SIGINT / SIGTERM finish the current step, save the checkpoint and exit with status 130.\n",
-         {"tiny", "quiet", "allow-other-build"});
+         train_options());
   if (a.answered_help()) return 0;
-  a.reject_unknown({"dataroot", "qa", "out", "variant", "config", "tiny", "encoder", "resume", "split", "epochs",
-                    "max-steps", "time-budget", "threads", "save-every", "log", "seed", "version", "format", "quiet",
-                    "log-every", "export", "allow-other-build", "augment", "init"});
   model::NetConfig cfg = model::load_config(a.has("tiny") ? "tiny" : a.get("config", "default"));
-  if (auto v = a.maybe("variant")) {
-    auto var = model::variant_from_name(*v);
-    if (!var) throw UsageError("--variant must be language_ce, smooth_l1, prl, prl_keype, prl_keype_offset, prl_keype_hops or "
-                       "prl_keype_hops_offset, got '" + *v + "'");
-    cfg.variant = *var;
-  }
+  if (auto v = a.maybe("variant")) cfg.variant = model::variant_from_name(*v).value();  // one of the option's choices
   cfg.epochs = static_cast<int>(a.get_int("epochs", cfg.epochs));
   cfg.seed = static_cast<uint64_t>(a.get_int("seed", static_cast<long>(cfg.seed)));
   model::TrainOptions opt;

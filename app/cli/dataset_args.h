@@ -6,8 +6,9 @@
 
 namespace app {
 
-// LoadOptions from --dataroot (required), --format (default nuscenes) and --version (optional).
-// Throws UsageError when --dataroot is missing, DataError for an unknown --format.
+// LoadOptions from --dataroot (required), --format (default nuscenes) and --version (optional),
+// for a command whose options hold opt::dataroot, opt::format and opt::version. Throws
+// UsageError when --dataroot is missing.
 model::LoadOptions dataset_options(const Args& args);
 
 }  // namespace app

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <vector>
 
 #include "app/cli/args.h"
 
@@ -18,27 +19,48 @@ constexpr const char* kUsage =
     "                           [--screenshot out.png] [--bench-frames N] [--bench-sweeps K]\n"
     "                           [--layers L1,L2,...] [--live] [--ask QUESTION]\n"
     "                           [--redraw auto|full|offscreen|preserved] [--no-cache]\n"
-    "  Desktop debugger and annotation tool for SpatialLiDAR-QA.\n"
-    "  --no-cache      neither read nor write the parsed tables and trace summaries kept in\n"
-    "                  $XDG_CACHE_HOME/spatiallidar (else ~/.cache/spatiallidar)\n"
-    "  --screenshot    render the whole UI once through OSMesa (no display needed) and exit\n"
-    "  --bench-frames  draw N frames with every layer on and print the median frame time\n"
-    "  --bench-sweeps  aggregate K copies of the scan for the benchmark (default 1)\n"
-    "  --frames        quit after N frames (scripted runs)\n"
-    "  --layers        canvas layers shown at start: points, boxes, proposals, n_ref, arrows,\n"
-    "                  pred_truth, rings, hops, or none (default: all)\n"
-    "  --live          run the checkpoint(s) on the selected record at start-up (as the Live\n"
-    "                  panel's button does) and print the answer\n"
-    "  --ask Q         ask the checkpoint(s) the question Q about the shown scan at start-up\n"
-    "  --backend CMD   run CMD (through /bin/sh -c) as side A's live model instead of a checkpoint:\n"
-    "                  a backend (docs/backend.md) started on the same dataroot, e.g.\n"
-    "                  --backend \"spatiallidar serve --checkpoint C --dataroot D\"\n"
-    "  --backend-timeout S  seconds a backend has for each request (default 30); then it is\n"
-    "                  stopped, and the Live panel's Restart backend starts it again\n"
-    "  --ui-map FILE   write the rectangles of the main widgets as JSON (scripted GUI tests)\n"
-    "  --redraw        full: draw the whole UI every frame; else only the canvas when nothing\n"
-    "                  else changed, in a window that keeps its back buffer (preserved) or in\n"
-    "                  an offscreen copy (offscreen); auto (default) picks one of those two\n";
+    "  Desktop debugger and annotation tool for SpatialLiDAR-QA. A backend (--backend,\n"
+    "  docs/backend.md) is started on the same dataroot, e.g.\n"
+    "  --backend \"spatiallidar serve --checkpoint C --dataroot D\"; the Live panel's Restart\n"
+    "  backend starts one again after it was stopped.\n";
+
+// The studio's flags: the dataset, QA, checkpoint and traces ones are the CLI's (app::opt).
+std::vector<OptionDef> studio_options() {
+  return {
+      opt::dataroot,
+      opt::version,
+      opt::qa,
+      opt::checkpoint.with_help("side A's live model"),
+      opt::checkpoint.renamed("checkpoint-b").with_help("side B's live model"),
+      opt::traces.with_help("side A's traces (docs/traces.md)"),
+      opt::traces.renamed("traces-b").with_help("side B's traces"),
+      text_option("backend", "CMD", "run CMD (through /bin/sh -c) as side A's live model instead of a checkpoint"),
+      text_option("backend-b", "CMD", "the same for side B"),
+      real_option("backend-timeout", "S",
+                  "seconds a backend has for each request (default 30); then it is stopped", 0, 86400, true, false),
+      path_option("screenshot", "FILE", "render the whole UI once through OSMesa (no display needed) and exit"),
+      text_option("select", "ID", "the QA record selected at start"),
+      choice_option("layout", "the panels' layout (default triage)", {"triage", "live", "annotate"}),
+      text_option("size", "WxH", "window size, from 320x240 to 8192x8192 (default 1280x800)"),
+      choice_option("colour", "initial point colouring (default height)", {"height", "intensity", "a_i", "beta"}),
+      int_option("bench-frames", "N", "draw N frames with every layer on and print the median frame time", 0, 1e6),
+      int_option("bench-sweeps", "K", "aggregate K copies of the scan for the benchmark (default 1)", 1, 50),
+      int_option("frames", "N", "quit after N frames (scripted runs; 0 = run until closed)", 0, 1e9),
+      path_option("ui-map", "FILE", "write the rectangles of the main widgets as JSON (scripted GUI tests)"),
+      text_option("layers", "L1,L2,...",
+                  "canvas layers shown at start: points, boxes, proposals, n_ref, arrows, pred_truth, rings, "
+                  "hops, or none (default: all)"),
+      switch_option("live", "run the checkpoint(s) on the selected record at start-up (as the Live panel's "
+                            "button does) and print the answer"),
+      text_option("ask", "Q", "ask the checkpoint(s) the question Q about the shown scan at start-up"),
+      choice_option("redraw",
+                    "full: draw the whole UI every frame; else only the canvas when nothing else changed, in a "
+                    "window that keeps its back buffer (preserved) or in an offscreen copy (offscreen); auto "
+                    "(default) picks one of those two",
+                    {"auto", "full", "offscreen", "preserved"}),
+      switch_option("no-cache", "neither read nor write the parsed tables and trace summaries kept in "
+                                "$XDG_CACHE_HOME/spatiallidar (else ~/.cache/spatiallidar)")};
+}
 
 void parse_size(const std::string& s, int& w, int& h) {
   int a = 0, b = 0;
@@ -70,15 +92,11 @@ Layout layout_from_name(const std::string& name) {
 
 StudioArgs parse_studio_args(int argc, char** argv) {
   // app::Args skips argv[0] like a subcommand's argv; hand it the program name too.
-  Args args(argc - 1, argv + 1, kUsage, {"live", "no-cache"});
+  Args args(argc - 1, argv + 1, kUsage, studio_options());
   StudioArgs s;
-  s.usage = kUsage;
+  s.usage = args.usage();
   s.help = args.help();
   if (s.help) return s;
-  args.reject_unknown({"dataroot", "version", "qa", "checkpoint", "checkpoint-b", "traces", "traces-b",
-                       "screenshot", "select", "layout", "size", "backend", "backend-b", "backend-timeout", "bench-frames", "bench-sweeps", "frames", "ui-map", "colour", "redraw", "ask", "live", "layers", "no-cache"});
-  if (!args.positional().empty())
-    throw UsageError("unexpected argument '" + args.positional().front() + "'");
   s.dataroot = args.get("dataroot", "");
   s.version = args.get("version", "");
   s.qa = args.get("qa", "");
@@ -94,8 +112,6 @@ StudioArgs parse_studio_args(int argc, char** argv) {
                        ": one live model per side, got both");
   }
   s.backend_timeout = args.get_double("backend-timeout", 30);
-  if (!(s.backend_timeout > 0 && s.backend_timeout <= 86400))
-    throw UsageError("--backend-timeout: expected seconds in (0, 86400]");
   s.screenshot = args.get("screenshot", "");
   s.select = args.get("select", "");
   s.layout = layout_from_name(args.get("layout", "triage"));
@@ -105,8 +121,6 @@ StudioArgs parse_studio_args(int argc, char** argv) {
   s.frames = static_cast<int>(args.get_int("frames", 0));
   s.ui_map = args.get("ui-map", "");
   s.colour = args.get("colour", "");
-  if (!s.colour.empty() && s.colour != "height" && s.colour != "intensity" && s.colour != "a_i" && s.colour != "beta")
-    throw UsageError("--colour: expected height, intensity, a_i or beta, got '" + s.colour + "'");
   s.layers = args.get("layers", "");
   if (args.has("layers")) {
     size_t a = 0;
@@ -126,10 +140,6 @@ StudioArgs parse_studio_args(int argc, char** argv) {
   s.ask = args.get("ask", "");
   if (args.has("ask") && s.ask.empty()) throw UsageError("--ask: expected a question");
   s.redraw = args.get("redraw", "auto");
-  if (s.redraw != "auto" && s.redraw != "full" && s.redraw != "offscreen" && s.redraw != "preserved")
-    throw UsageError("--redraw: expected auto, full, offscreen or preserved, got '" + s.redraw + "'");
-  if (s.bench_frames < 0 || s.bench_sweeps < 1 || s.bench_sweeps > 50 || s.frames < 0)
-    throw UsageError("--bench-frames/--frames must be >= 0 and --bench-sweeps in 1..50");
   return s;
 }
 

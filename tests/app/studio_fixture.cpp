@@ -136,11 +136,12 @@ model::Trace synth_trace(const model::QaRecord& r, const model::Scene& scene, in
 
 int main(int argc, char** argv) {
   try {
-    app::Args args(argc - 1, argv + 1, "usage: studio_fixture --out DIR [--scenes N] [--frames K] [--seed S]");
-    if (args.help()) {
-      std::puts(args.usage().c_str());
-      return 0;
-    }
+    app::Args args(argc - 1, argv + 1, "usage: studio_fixture --out DIR [--scenes N] [--frames K] [--seed S]\n",
+                   {app::opt::out.with_help("the folder to write", "DIR"),
+                    app::int_option("scenes", "N", "simulated scenes (default 2)", 1, 1000),
+                    app::int_option("frames", "K", "keyframes per scene (default 2)", 1, 1000),
+                    app::opt::seed.with_help("simulation and QA seed (default 7)")});
+    if (args.answered_help()) return 0;
     const fs::path out = args.required("out");
     fs::create_directories(out);
     model::SimOptions sim;
