@@ -149,6 +149,53 @@ TEST(StudioArgs, RejectsBadInput) {
   EXPECT_THROW(parse({"--ask", ""}), UsageError);
   EXPECT_THROW(parse({"--layers", "points,lasers"}), UsageError);
   EXPECT_THROW(parse({"--layers", ""}), UsageError);
+  EXPECT_THROW(parse({"--colour", "rainbow"}), UsageError);
+  EXPECT_THROW(parse({"--backend-timeout", "0"}), UsageError);
+  EXPECT_THROW(parse({"--frames", "-1"}), UsageError);
+}
+
+namespace {
+std::string studio_error(std::vector<std::string> v) {
+  try {
+    parse(std::move(v));
+  } catch (const UsageError& e) {
+    return e.what();
+  }
+  return "";
+}
+}  // namespace
+
+TEST(StudioArgs, RangesNameTheFlag) {
+  EXPECT_EQ(studio_error({"--bench-sweeps", "0"}), "--bench-sweeps: expected an integer in 1..50, got '0'");
+  EXPECT_EQ(studio_error({"--backend-timeout", "0"}), "--backend-timeout: expected a number in (0, 86400], got '0'");
+  EXPECT_EQ(studio_error({"--backend-timeout", "86400"}), "");
+  EXPECT_EQ(studio_error({"--layout", "grid"}), "--layout: expected triage, live or annotate, got 'grid'");
+  EXPECT_EQ(studio_error({"--frobnicate", "1"}), "unknown option --frobnicate");
+  EXPECT_EQ(studio_error({"stray"}), "unexpected argument 'stray'");
+}
+
+// --dataroot, --qa, --checkpoint and --traces are the CLI's definitions: the same value is
+// refused with the same words by the studio and by a command.
+TEST(StudioArgs, SharedFlagsAreTheCliDefinitions) {
+  for (const OptionDef& d : {opt::dataroot, opt::qa, opt::checkpoint, opt::traces}) {
+    for (std::vector<std::string> v : {std::vector<std::string>{"--" + d.name, ""},
+                                        std::vector<std::string>{"--" + d.name}}) {
+      std::string cli_error;
+      std::vector<char*> argv;
+      for (auto& s : v) argv.push_back(s.data());
+      try {
+        Args(static_cast<int>(argv.size()), argv.data(), "usage: cmd\n", {d});
+      } catch (const UsageError& e) {
+        cli_error = e.what();
+      }
+      EXPECT_FALSE(cli_error.empty()) << d.name;
+      EXPECT_EQ(studio_error(v), cli_error) << d.name;
+    }
+  }
+  const StudioArgs help = parse({"--help"});
+  for (const char* flag : {"--dataroot DIR", "--qa FILE", "--checkpoint FILE", "--traces-b FILE", "--bench-sweeps K",
+                           "--no-cache", "an integer in 1..50"})
+    EXPECT_NE(help.usage.find(flag), std::string::npos) << flag;
 }
 
 TEST(RecentFiles, TouchOrdersDeduplicatesAndTrims) {

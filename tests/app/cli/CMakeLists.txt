@@ -32,3 +32,5 @@ set_tests_properties(cli_eval_errors PROPERTIES LABELS "cli" TIMEOUT 300)
 # Progress (count, rate, ETA) on a terminal only: sim, qa, batch render, eval, train.
 add_test(NAME cli_progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_progress.sh $<TARGET_FILE:spatiallidar> ${sl_have_net})
 set_tests_properties(cli_progress PROPERTIES LABELS "cli" TIMEOUT 300)
+# The parser and the option definitions every command and the studio share.
+sl_add_test(NAME test_cli_args SOURCES test_cli_args.cpp LIBS sl_cli_args LABELS cli)
