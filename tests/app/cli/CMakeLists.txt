@@ -34,3 +34,11 @@ add_test(NAME cli_progress COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_progres
 set_tests_properties(cli_progress PROPERTIES LABELS "cli" TIMEOUT 300)
 # The parser and the option definitions every command and the studio share.
 sl_add_test(NAME test_cli_args SOURCES test_cli_args.cpp LIBS sl_cli_args LABELS cli)
+# Every command's --help and the messages of a refused flag value, run as a user would.
+set(sl_studio_bin "")
+if(TARGET spatiallidar-studio)
+  set(sl_studio_bin $<TARGET_FILE:spatiallidar-studio>)
+endif()
+add_test(NAME cli_usage
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_usage.sh $<TARGET_FILE:spatiallidar> ${sl_have_net} ${sl_studio_bin})
+set_tests_properties(cli_usage PROPERTIES LABELS "cli" TIMEOUT 120)
