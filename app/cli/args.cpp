@@ -50,8 +50,12 @@ std::string options_text(const std::vector<OptionDef>& options) {
     }
     s += "\n";
   };
-  for (const auto& d : options)
-    line(flag_text(d), d.help, d.kind == OptionKind::integer || d.kind == OptionKind::real ? d.expected() : "");
+  for (const auto& d : options) {
+    if (d.kind == OptionKind::integer || d.kind == OptionKind::real) line(flag_text(d), d.help, d.expected());
+    else if (d.kind == OptionKind::choice && d.value_name.find('|') == std::string::npos)
+      line(flag_text(d), d.help + "; " + d.expected(), "");  // too many to show as the value
+    else line(flag_text(d), d.help, "");
+  }
   line("--help", "print this help and exit", "");
   return s;
 }

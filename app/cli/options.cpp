@@ -49,6 +49,7 @@ OptionDef OptionDef::with_choices(std::vector<std::string> subset) const {
   d.choices = std::move(subset);
   d.value_name.clear();
   for (const auto& c : d.choices) d.value_name += (d.value_name.empty() ? "" : "|") + c;
+  if (d.value_name.size() > 28) d.value_name = "NAME";  // --help lists the choices after the help line
   return d;
 }
 
