@@ -61,18 +61,24 @@ void main() {
 }
 )";
 
+// Throws with the info log (and deletes the object) when a shader did not compile or a program
+// did not link: `get_iv`, `get_log` and `del` are the shader or the program functions.
+void check_built(GLuint id, GLenum status, void (*get_iv)(GLuint, GLenum, GLint*),
+                 void (*get_log)(GLuint, GLsizei, GLsizei*, GLchar*), void (*del)(GLuint), const std::string& what) {
+  GLint ok = 0;
+  get_iv(id, status, &ok);
+  if (ok) return;
+  char log[2048] = {0};
+  get_log(id, sizeof log, nullptr, log);
+  del(id);
+  throw std::runtime_error("GlRenderer: " + what + ": " + log);
+}
+
 GLuint compile(GLenum type, const char* src, const char* what) {
   GLuint s = glCreateShader(type);
   glShaderSource(s, 1, &src, nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
-    glDeleteShader(s);
-    throw std::runtime_error(std::string("GlRenderer: ") + what + " shader: " + log);
-  }
+  check_built(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, glDeleteShader, std::string(what) + " shader");
   return s;
 }
 
@@ -86,14 +92,7 @@ GLuint link(const char* vs, const char* fs, const char* what) {
   glDetachShader(p, f);
   glDeleteShader(v);
   glDeleteShader(f);
-  GLint ok = 0;
-  glGetProgramiv(p, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetProgramInfoLog(p, sizeof log, nullptr, log);
-    glDeleteProgram(p);
-    throw std::runtime_error(std::string("GlRenderer: ") + what + " program: " + log);
-  }
+  check_built(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, glDeleteProgram, std::string(what) + " program");
   return p;
 }
 

@@ -21,8 +21,7 @@ std::vector<OptionDef> ask_options() {
 
 int cmd_ask(int argc, char** argv) {
   Args a(argc, argv,
-         "usage: spatiallidar ask [--checkpoint ckpt] --dataroot D --sample TOKEN \"question\" [--version V]\n"
-         "         [--format nuscenes|kitti]\n"
+         "usage: spatiallidar ask --dataroot D --sample TOKEN [options] \"question\"\n"
          "Answers one question (e.g. \"What is in front of the car at (3.25, -10.50)?\") with the\n"
          "shipped model by default; words outside the vocabulary are named, not guessed.\n",
          ask_options(), "QUESTION");

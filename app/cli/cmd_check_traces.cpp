@@ -32,8 +32,7 @@ std::vector<OptionDef> check_traces_options() {
 
 int cmd_check_traces(int argc, char** argv) {
   Args a(argc, argv,
-         "usage: spatiallidar check-traces --traces T [--qa Q] [--dataroot D [--format F] [--version V]]\n"
-         "         [--expand OUT]\n"
+         "usage: spatiallidar check-traces --traces T [options]\n"
          "Checks a traces file (docs/traces.md, formats 1 and 2): the schema and the version, every value\n"
          "finite and in range, indices and lengths, alpha and beta summing to 1, j* an argmax of s; with\n"
          "--qa that every qa_id is a record of Q (once); with --dataroot that the token centres and\n"

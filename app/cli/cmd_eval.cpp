@@ -57,9 +57,7 @@ std::vector<OptionDef> eval_options() {
 
 int cmd_eval(int argc, char** argv) {
   Args a(argc, argv,
-         "usage: spatiallidar eval --dataroot D --qa qa.jsonl --out report.json [--checkpoint ckpt]\n"
-         "         [--split val|train|all] [--traces traces.jsonl] [--limit N] [--threads N] [--md table.md]\n"
-         "         [--version V] [--format nuscenes|kitti] [--shard i/n] [--seed-min-fg P]\n"
+         "usage: spatiallidar eval --dataroot D --qa qa.jsonl --out report.json [options]\n"
          "The checkpoint defaults to the shipped model (assets/model/spatiallidar_lm.ckpt). Prints\n"
          "accuracy within 0.5/1/2 m (localization, single-step, multi-step), exact match (object\n"
          "identification, class of single/multi-step answers, maneuver), mean per-query latency at\n"

@@ -19,7 +19,7 @@ namespace app {
 namespace {
 
 const char* kUsage =
-    "usage: spatiallidar export-vtp --dataroot D --sample TOKEN [--traces T --id ID] --out scan.vtp\n"
+    "usage: spatiallidar export-vtp --dataroot D --sample TOKEN --out scan.vtp [options]\n"
     "\n"
     "Writes one VTK XML PolyData file that ParaView opens: the scan points (kind 0), the\n"
     "point tokens c_i (kind 1), proposal centres p_j (kind 2) and seeds o_j (kind 3) as\n"

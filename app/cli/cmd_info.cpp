@@ -17,7 +17,7 @@ namespace app {
 namespace {
 
 const char* kUsage =
-    "usage: spatiallidar info --dataroot D [--format nuscenes|kitti|pcd] [--version V] [--no-points]\n"
+    "usage: spatiallidar info --dataroot D [options]\n"
     "\n"
     "Prints keyframes per split, boxes per class (and the ignored categories), eligible boxes\n"
     "(docs/qa_rules.md section 1: mapped class, num_lidar_pts >= 5, |x|,|y| <= 54 m), points per scan\n"

@@ -16,7 +16,7 @@ namespace app {
 
 int cmd_merge_reports(int argc, char** argv) {
   Args a(argc, argv,
-         "usage: spatiallidar merge-reports --out merged.json [--md merged.md] shard0.json shard1.json ...\n"
+         "usage: spatiallidar merge-reports --out merged.json [options] shard0.json shard1.json ...\n"
          "Combines the reports of `eval --shard i/n` (i = 0..n-1, any order) into the report of the\n"
          "unsharded run: the same counts, accuracies, failure taxonomy, PRL ceiling, mean errors and\n"
          "medians. Latency and memory are listed per shard. Refuses shards of different runs, a shard\n"

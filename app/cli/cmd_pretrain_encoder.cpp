@@ -5,6 +5,7 @@
 
 #include "app/cli/args.h"
 #include "app/cli/commands.h"
+#include "app/cli/dataset_args.h"
 #include "model/dataset.h"
 #include "model/net/trainer.h"
 #include "model/output_file.h"
@@ -33,14 +34,12 @@ std::vector<OptionDef> pretrain_options() {
 
 int cmd_pretrain_encoder(int argc, char** argv) {
   Args a(argc, argv,
-         "usage: spatiallidar pretrain-encoder --dataroot D --out encoder.ckpt [--config default|tiny|cfg.json]\n"
-         "         [--tiny] [--split train|val|all] [--epochs 2] [--lr 1e-3] [--max-steps N] [--time-budget S]\n"
-         "         [--threads 2] [--log F] [--version V]\n"
+         "usage: spatiallidar pretrain-encoder --dataroot D --out encoder.ckpt [options]\n"
          "Trains the PTv3-style encoder and its segmentation head on the keyframes' per-point labels\n"
          "(lidarseg); the result initialises `spatiallidar train --encoder`.\n",
          pretrain_options());
   if (a.answered_help()) return 0;
-  model::NetConfig cfg = model::load_config(a.has("tiny") ? "tiny" : a.get("config", "default"));
+  model::NetConfig cfg = model::load_config(net_config_name(a));
   model::PretrainOptions opt;
   opt.out = a.required("out");
   opt.log_path = a.get("log", "");

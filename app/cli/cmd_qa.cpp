@@ -18,8 +18,7 @@ namespace app {
 namespace {
 
 const char* kUsage =
-    "usage: spatiallidar qa --dataroot DIR [--version V] [--format nuscenes|kitti] --out qa.jsonl\n"
-    "                       [--seed S] [--jobs N] [--shard i/n] [--stats stats.md] [caps...]\n"
+    "usage: spatiallidar qa --dataroot DIR --out qa.jsonl [options]\n"
     "\n"
     "Generates the SpatialLiDAR-QA records of docs/qa_rules.md (five tasks, all filters, maneuver\n"
     "balancing per split) for every LIDAR_TOP keyframe and writes them as JSONL, sorted by\n"

@@ -19,8 +19,7 @@ namespace app {
 namespace {
 
 const char* kUsage =
-    "usage: spatiallidar realism --sim D1 --real D2 [--out report.md] [--figure realism.png]\n"
-    "                            [--max-sim N] [--sim-format F] [--real-format F]\n"
+    "usage: spatiallidar realism --sim D1 --real D2 [options]\n"
     "\n"
     "Compares two worlds keyframe by keyframe: points per ring, height and intensity\n"
     "histograms, the share of points inside annotated boxes, the share of points above the\n"

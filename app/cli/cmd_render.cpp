@@ -41,10 +41,8 @@ namespace app {
 namespace {
 
 const char* kUsage =
-    "usage: spatiallidar render --dataroot D [--sample TOKEN] [--qa qa.jsonl --id ID]\n"
-    "                           [--traces T | --checkpoint C] --figure KIND --out fig.png [--size 1024]\n"
-    "       spatiallidar render --dataroot D --ids FILE [--qa qa.jsonl] [--traces T | --checkpoint C]\n"
-    "                           --recipe recipe.json --out DIR [--jobs N] [--shard i/n]\n"
+    "usage: spatiallidar render --dataroot D --figure KIND --out fig.png [options]\n"
+    "       spatiallidar render --dataroot D --ids FILE --recipe recipe.json --out DIR [options]\n"
     "\n"
     "Renders BEV figures headless (no display needed): PNG, or SVG / PDF vector files with the\n"
     "text as text, chosen by the extension of --out (of the recipe's \"out\" in a batch).\n"

@@ -29,8 +29,7 @@ std::vector<OptionDef> score_options() {
 
 int cmd_score(int argc, char** argv) {
   Args a(argc, argv,
-         "usage: spatiallidar score --traces T --qa Q --out report.json [--md report.md] [--split val|train|all]\n"
-         "         [--dataroot D [--format F] [--version V]]\n"
+         "usage: spatiallidar score --traces T --qa Q --out report.json [options]\n"
          "Scores any model's traces (docs/traces.md) against their QA records: accuracy within 0.5/1/2 m,\n"
          "exact match, the failure taxonomy and the PRL ceiling, the same tables `eval` prints. With\n"
          "--dataroot the taxonomy takes the target boxes (as eval does); without, the 2 m rule around the\n"

@@ -31,7 +31,7 @@ std::vector<OptionDef> serve_options() {
 
 int cmd_serve(int argc, char** argv) {
   Args a(argc, argv,
-         "usage: spatiallidar serve [--checkpoint ckpt] [--dataroot D [--format F] [--version V]]\n"
+         "usage: spatiallidar serve [options]\n"
          "Answers backend-protocol requests (docs/backend.md: hello, encode, answer) read as JSON lines\n"
          "from stdin, one reply line each on stdout, until stdin closes. A sample is found by its\n"
          "lidar_path under --dataroot, or comes with its points inline.\n",

@@ -14,8 +14,7 @@ namespace app {
 namespace {
 
 const char* kUsage =
-    "usage: spatiallidar sim --out DIR [--scenes N] [--frames K] [--seed S] [--val-fraction F]\n"
-    "                        [--force] [--quiet]\n"
+    "usage: spatiallidar sim --out DIR [options]\n"
     "\n"
     "Simulates N procedural urban scenes of K keyframes each (0.5 s apart) seen by a 32-beam\n"
     "LIDAR_TOP model and writes them as a nuScenes-layout dataroot: DIR/v1.0-sim/*.json,\n"

@@ -52,13 +52,7 @@ std::vector<OptionDef> train_options() {
 
 int cmd_train(int argc, char** argv) {
   Args a(argc, argv,
-         "usage: spatiallidar train --dataroot D --qa qa.jsonl --out model.ckpt\n"
-         "         [--variant language_ce|smooth_l1|prl|prl_keype|prl_keype_offset|prl_keype_hops|prl_keype_hops_offset]\n"
-         "         [--config default|tiny|cfg.json]\n"
-         "         [--tiny] [--encoder encoder.ckpt | --init model.ckpt] [--resume ckpt] [--split train|all] [--epochs N] [--max-steps N]\n"
-         "         [--time-budget SECONDS] [--threads 2] [--save-every 100] [--log train.log] [--seed S]\n"
-         "         [--export weights.ckpt] [--version V] [--format nuscenes|kitti] [--allow-other-build]\n"
-         "         [--augment on|dropout=0.08,jitter=0.02,scale=0.8:1.25,offset=3,thin=0.25:8]\n"
+         "usage: spatiallidar train --dataroot D --qa qa.jsonl --out model.ckpt [options]\n"
          "Questions are grouped by scan so the point-token prefix is computed once per scan; with the\n"
          "default config the encoder is frozen (pretrain it first with `spatiallidar pretrain-encoder`)\n"
          "and its point tokens are cached. Progress (loss, rate, ETA) goes to stdout and the log file\n"
@@ -72,7 +66,7 @@ int cmd_train(int argc, char** argv) {
          "SIGINT / SIGTERM finish the current step, save the checkpoint and exit with status 130.\n",
          train_options());
   if (a.answered_help()) return 0;
-  model::NetConfig cfg = model::load_config(a.has("tiny") ? "tiny" : a.get("config", "default"));
+  model::NetConfig cfg = model::load_config(net_config_name(a));
   if (auto v = a.maybe("variant")) cfg.variant = model::variant_from_name(*v).value();  // one of the option's choices
   cfg.epochs = static_cast<int>(a.get_int("epochs", cfg.epochs));
   cfg.seed = static_cast<uint64_t>(a.get_int("seed", static_cast<long>(cfg.seed)));

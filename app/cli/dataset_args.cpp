@@ -10,4 +10,6 @@ model::LoadOptions dataset_options(const Args& args) {
   return lo;
 }
 
+std::string net_config_name(const Args& args) { return args.has("tiny") ? "tiny" : args.get("config", "default"); }
+
 }  // namespace app

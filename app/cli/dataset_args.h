@@ -11,4 +11,8 @@ namespace app {
 // UsageError when --dataroot is missing.
 model::LoadOptions dataset_options(const Args& args);
 
+// The network config a training command names: "tiny" for --tiny, else --config (a name or a
+// cfg.json), else "default"; for model::load_config.
+std::string net_config_name(const Args& args);
+
 }  // namespace app

@@ -11,14 +11,7 @@ namespace app {
 namespace {
 
 constexpr const char* kUsage =
-    "usage: spatiallidar-studio [--dataroot D] [--version V] [--qa qa.jsonl] [--checkpoint C]\n"
-    "                           [--checkpoint-b C2] [--traces T] [--traces-b T2]\n"
-    "                           [--backend CMD] [--backend-b CMD2] [--backend-timeout S]\n"
-    "                           [--select ID] [--layout triage|live|annotate] [--size WxH]\n"
-    "                           [--colour height|intensity|a_i|beta]\n"
-    "                           [--screenshot out.png] [--bench-frames N] [--bench-sweeps K]\n"
-    "                           [--layers L1,L2,...] [--live] [--ask QUESTION]\n"
-    "                           [--redraw auto|full|offscreen|preserved] [--no-cache]\n"
+    "usage: spatiallidar-studio [options]\n"
     "  Desktop debugger and annotation tool for SpatialLiDAR-QA. A backend (--backend,\n"
     "  docs/backend.md) is started on the same dataroot, e.g.\n"
     "  --backend \"spatiallidar serve --checkpoint C --dataroot D\"; the Live panel's Restart\n"
