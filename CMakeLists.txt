@@ -38,7 +38,7 @@ add_subdirectory(tests)
 # sl_net is compiled -fPIC because it goes into a run-time module (app/cli, sl_add_module);
 # the tests that reuse its precompiled header must be compiled -fPIC too (not an
 # executable's -fPIE) for GCC to accept it.
-foreach(t net_unit_tests net_train_tests)
+foreach(t test_net_unit test_net_train)
   if(TARGET ${t})
     target_compile_options(${t} PRIVATE -fPIC)
   endif()

@@ -4,16 +4,16 @@ add_library(sl_viz_test_fixture STATIC synthetic.cpp)
 target_link_libraries(sl_viz_test_fixture PUBLIC sl_model)
 sl_warnings(sl_viz_test_fixture)
 
-sl_add_test(NAME viz_figure_test SOURCES test_figure.cpp test_label_placement.cpp
+sl_add_test(NAME test_viz_figure SOURCES test_figure.cpp test_label_placement.cpp
             LIBS sl_viz sl_viz_headless sl_viz_test_fixture LABELS viz)
-sl_add_test(NAME viz_golden_test SOURCES test_golden.cpp
+sl_add_test(NAME test_viz_golden SOURCES test_golden.cpp
             LIBS sl_viz_headless sl_viz_test_fixture LABELS viz)
-sl_add_test(NAME viz_vector_test SOURCES test_vector.cpp
+sl_add_test(NAME test_viz_vector SOURCES test_vector.cpp
             LIBS sl_viz_headless sl_viz_test_fixture LABELS viz)
 
 if(TARGET sl_viz_vtp)
   find_package(VTK COMPONENTS IOXML CommonCore CommonDataModel QUIET)
-  sl_add_test(NAME viz_vtp_test SOURCES test_vtp.cpp
+  sl_add_test(NAME test_viz_vtp SOURCES test_vtp.cpp
               LIBS sl_viz sl_viz_vtp sl_viz_test_fixture ${VTK_LIBRARIES} LABELS viz)
 endif()
 

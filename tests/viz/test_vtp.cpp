@@ -19,7 +19,7 @@ namespace {
 
 TEST(Vtp, ArraysRoundTrip) {
   const auto fx = viz_test::make_fixture(3000);
-  const std::string path = (std::filesystem::temp_directory_path() / "viz_vtp_test.vtp").string();
+  const std::string path = (std::filesystem::temp_directory_path() / "test_viz_vtp.vtp").string();
   const viz::VtpStats st = viz::export_vtp(path, fx.scene, &fx.trace);
   EXPECT_EQ(st.scan_points, long(fx.scene.points.size()));
   EXPECT_EQ(st.tokens, long(fx.trace.token_c.size()));
