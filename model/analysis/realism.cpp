@@ -53,13 +53,13 @@ void normalise(std::vector<double>& h, double n) {
 }
 
 // An annotated box ready for point tests.
+// Box::contains behind a bounding-circle rejection: most points are far from most boxes.
 struct BoxTest {
-  double cx, cy, z0, z1, hl, hw, c, s, r2;
+  const Box* box;
+  double r2;  // squared radius of the footprint's circumcircle
   bool contains(const LidarPoint& p) const {
-    const double dx = p.x - cx, dy = p.y - cy;
-    if (dx * dx + dy * dy > r2 || p.z < z0 || p.z > z1) return false;
-    const double lx = dx * c + dy * s, ly = -dx * s + dy * c;
-    return std::fabs(lx) <= hl && std::fabs(ly) <= hw;
+    const double dx = p.x - box->x, dy = p.y - box->y;
+    return dx * dx + dy * dy <= r2 && box->contains(p.x, p.y, p.z);
   }
 };
 
@@ -110,9 +110,8 @@ KeyframeRealism measure_keyframe_realism(const Scene& scene) {
 
   std::vector<BoxTest> tests;
   for (const Box& b : scene.boxes) {
-    const double c = std::cos(b.yaw), s = std::sin(b.yaw);
     const double r = 0.5 * std::hypot(b.l, b.w) + 1e-6;
-    tests.push_back({b.x, b.y, b.z - b.h / 2, b.z + b.h / 2, b.l / 2, b.w / 2, c, s, r * r});
+    tests.push_back({&b, r * r});
   }
   std::vector<int> box_points(tests.size(), 0);
   const std::vector<bool> ground = realism_ground_mask(pts);
