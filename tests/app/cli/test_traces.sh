@@ -46,6 +46,8 @@ have_jsonschema=0
 
 # --- eval's traces, and score == eval -------------------------------------------------------
 if [[ $HAVE_NET -eq 1 ]]; then
+  # Under the sanitizers: LeakSanitizer without TLS roots for eval (tests/sanitizers/lsan.supp).
+  LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}use_tls=0" \
   "$BIN" eval --dataroot "$dir/sim" --qa "$dir/qa.jsonl" --split all --limit 60 --threads 1 --quiet \
     --traces "$dir/eval_traces.jsonl" --out "$dir/eval.json" >/dev/null || fail "eval exited $?"
   grep -q '"kind":"scan"' "$dir/eval_traces.jsonl" || fail "eval's traces hold no scan block"
