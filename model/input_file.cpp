@@ -36,7 +36,7 @@ std::string read_file(const std::string& path) {
   std::ostringstream os;
   os << in.rdbuf();  // an empty file sets os's failbit, which is no error
   if (in.bad()) throw DataError(path + ": read error");
-  return std::move(os).str();
+  return os.str();
 }
 
 }  // namespace model

@@ -20,13 +20,18 @@ const Box* find_box(const Scene& scene, const QaObject& obj) {
   return nullptr;
 }
 
-RecordIndex::RecordIndex(const std::vector<Scene>& scenes, const std::vector<QaRecord>& records,
+RecordIndex::RecordIndex(const std::vector<Scene>* scenes, const std::vector<QaRecord>* records,
                          const std::vector<Trace>* traces)
-    : scenes_(&scenes), records_(&records), traces_(traces) {
-  scene_at_.reserve(scenes.size());
-  for (size_t i = 0; i < scenes.size(); ++i) scene_at_.try_emplace(scenes[i].sample_token, i);
-  record_at_.reserve(records.size());
-  for (size_t i = 0; i < records.size(); ++i) record_at_.try_emplace(records[i].id, i);
+    : scenes_(scenes), records_(records), traces_(traces) {
+  // A position is stored only for a vector that is there, so a lookup never follows a null.
+  if (scenes) {
+    scene_at_.reserve(scenes->size());
+    for (size_t i = 0; i < scenes->size(); ++i) scene_at_.try_emplace((*scenes)[i].sample_token, i);
+  }
+  if (records) {
+    record_at_.reserve(records->size());
+    for (size_t i = 0; i < records->size(); ++i) record_at_.try_emplace((*records)[i].id, i);
+  }
   if (traces) {
     trace_at_.reserve(traces->size());
     for (size_t i = 0; i < traces->size(); ++i) trace_at_.try_emplace((*traces)[i].qa_id, i);

@@ -5,7 +5,7 @@
 // get(table, token).
 //
 // The index holds positions, not copies: it refers to the vectors it was built over, which
-// must outlive it and keep their order. A token or id given twice resolves to its first entry
+// must outlive it and keep their order; a null vector is an empty one. A token or id given twice resolves to its first entry
 // (the loaders and read_qa_file already refuse repeats; a traces file may hold them).
 #pragma once
 
@@ -32,7 +32,7 @@ const Box* find_box(const Scene& scene, const std::string& token);
 class RecordIndex {
  public:
   RecordIndex() = default;
-  RecordIndex(const std::vector<Scene>& scenes, const std::vector<QaRecord>& records,
+  RecordIndex(const std::vector<Scene>* scenes, const std::vector<QaRecord>* records,
               const std::vector<Trace>* traces = nullptr);
 
   // Positions in the vectors the index was built over; nullopt when absent.

@@ -189,7 +189,7 @@ void load_inputs(const Args& args, RenderInputs& in, PhaseTimer& phase) {
     in.traces_path = args.required("traces");
     in.traces = model::read_traces_jsonl(in.traces_path);
   }
-  in.index = model::RecordIndex(in.ds.keyframes, in.records, &in.traces);
+  in.index = model::RecordIndex(&in.ds.keyframes, &in.records, &in.traces);
 }
 
 // One job per id of --ids, or the one figure of --id / --sample.

@@ -12,8 +12,7 @@
 namespace app {
 
 void StudioData::reindex() {
-  static const std::vector<model::Scene> kNoKeyframes;
-  index = model::RecordIndex(dataset ? dataset->keyframes : kNoKeyframes, records);
+  index = model::RecordIndex(dataset ? &dataset->keyframes : nullptr, &records);
 }
 
 void open_dataroot(StudioData& d, const std::string& dataroot, const std::string& version) {

@@ -79,7 +79,7 @@ void add_object_shares(EvalReport& rep, const Scene& scene, const QaRecord& reco
 
 EvalReport score_traces(const std::vector<Trace>& traces, const std::vector<QaRecord>& records,
                         const std::vector<Scene>& scenes, const ScoreOptions& opt, const std::string& traces_path) {
-  const RecordIndex index(scenes, records);
+  const RecordIndex index(&scenes, &records);
   EvalReport rep;
   rep.split = opt.split;
   rep.timing_from_traces = true;

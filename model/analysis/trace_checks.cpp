@@ -81,9 +81,7 @@ std::vector<TraceProblem> check_trace_set(const std::vector<Trace>& traces, cons
                                           const std::string& path, const std::vector<QaRecord>* records,
                                           std::vector<Scene>* scenes) {
   std::vector<TraceProblem> out;
-  static const std::vector<QaRecord> kNoRecords;
-  static const std::vector<Scene> kNoScenes;
-  const RecordIndex index(scenes ? *scenes : kNoScenes, records ? *records : kNoRecords);
+  const RecordIndex index(scenes, records);
   std::map<std::string, std::optional<Extent>> extents;  // scans read once; nullopt: unreadable
   std::map<std::string, int> first_line;
   for (size_t k = 0; k < traces.size(); ++k) {

@@ -28,7 +28,7 @@ EvalReport evaluate(InferenceSession& session, std::vector<Scene>& scenes, const
   rep.variant = variant_name(session.variant());
   rep.ceiling_is_bound = !variant_has_offset(session.variant());
   rep.split = opt.split;
-  const RecordIndex index(scenes, records);
+  const RecordIndex index(&scenes, &records);
   std::map<std::string, std::vector<const QaRecord*>> per_scan;
   int taken = 0;
   for (const auto& r : records) {

@@ -257,7 +257,7 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
   const bool resuming = !opt.resume.empty();
   const Checkpoint resume_ck = load_start_weights(model, tok, cfg, opt, log);
 
-  const RecordIndex index(data.scenes, data.records);
+  const RecordIndex index(&data.scenes, &data.records);
   int missing = 0;
   std::map<std::string, ScanItem> items = group_by_scan(data, index, opt, cfg, tok, missing);
   if (cfg.freeze_encoder)

@@ -45,10 +45,10 @@ out=$("$BIN" render --dataroot "$dir/sim" --shard 0/2 --figure scene --out "$dir
 # --- eval: unsharded vs 3 shards merged ----------------------------------------------------
 common=(--dataroot "$dir/sim" --qa "$dir/qa.jsonl" --split all --limit 50 --threads 1 --quiet)
 # Under the sanitizers: LeakSanitizer without TLS roots for eval (tests/sanitizers/lsan.supp).
-export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}use_tls=0"
-"$BIN" eval "${common[@]}" --out "$dir/full.json" --md "$dir/full.md" >/dev/null || fail "eval exited $?"
+eval_cmd() { LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}use_tls=0" "$BIN" eval "$@"; }
+eval_cmd "${common[@]}" --out "$dir/full.json" --md "$dir/full.md" >/dev/null || fail "eval exited $?"
 for i in 0 1 2; do
-  "$BIN" eval "${common[@]}" --shard $i/3 --out "$dir/shard$i.json" >/dev/null || fail "eval --shard $i/3 exited $?"
+  eval_cmd "${common[@]}" --shard $i/3 --out "$dir/shard$i.json" >/dev/null || fail "eval --shard $i/3 exited $?"
 done
 "$BIN" merge-reports --out "$dir/merged.json" --md "$dir/merged.md" \
   "$dir/shard2.json" "$dir/shard0.json" "$dir/shard1.json" >/dev/null || fail "merge-reports exited $?"

@@ -55,7 +55,7 @@ TEST(RecordIndex, FindsSceneRecordTraceAndTargetBox) {
   traces[0].qa_id = "s0/loc/0";
   traces[1].qa_id = "s1/loc/0";
   traces[2].qa_id = "s0/loc/0";  // repeated: the first is the one found
-  const model::RecordIndex ix(scenes, records, &traces);
+  const model::RecordIndex ix(&scenes, &records, &traces);
 
   EXPECT_EQ(ix.scene_index("s1"), 1u);
   EXPECT_EQ(ix.scene("s0"), &scenes[0]);
@@ -76,7 +76,7 @@ TEST(RecordIndex, FindsSceneRecordTraceAndTargetBox) {
 TEST(RecordIndex, WithoutTracesFindsNoTraceAndDefaultIsEmpty) {
   const std::vector<model::Scene> scenes{scene("s0", {})};
   const std::vector<model::QaRecord> records;
-  const model::RecordIndex ix(scenes, records);
+  const model::RecordIndex ix(&scenes, &records);
   EXPECT_EQ(ix.trace("s0/loc/0"), nullptr);
   EXPECT_EQ(ix.scene("s0"), &scenes[0]);
   const model::RecordIndex empty;
