@@ -25,6 +25,8 @@ std::vector<OptionDef> pretrain_options() {
           opt::max_steps,
           opt::time_budget,
           opt::threads.with_help("worker threads (default 2)"),
+          switch_option("turn", "turn each step's scan by a random yaw and mirror it half the time, so the\n"
+                                "segmentation head cannot learn where the simulator puts objects"),
           opt::log,
           opt::version,
           opt::quiet};
@@ -48,6 +50,7 @@ int cmd_pretrain_encoder(int argc, char** argv) {
   opt.max_steps = a.get_int("max-steps", 0);
   opt.time_budget_s = a.get_double("time-budget", 0);
   opt.threads = static_cast<int>(a.get_int("threads", 2));
+  opt.turn = a.has("turn");
   opt.quiet = a.has("quiet");
   model::LoadOptions lo;
   lo.dataroot = a.required("dataroot");

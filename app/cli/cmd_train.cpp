@@ -62,7 +62,7 @@ int cmd_train(int argc, char** argv) {
          "data, or under another build, is refused (--allow-other-build overrides the latter).\n"
          "--init starts from a trained model of any variant: the tensors it holds are loaded, those it\n"
          "lacks (the offset head of prl_keype_offset) start as initialised; schedule and optimiser\n"
-         "start fresh.\n"
+         "start fresh. --init with --encoder replaces the initial model's encoder by that one.\n"
          "SIGINT / SIGTERM finish the current step, save the checkpoint and exit with status 130.\n",
          train_options());
   if (a.answered_help()) return 0;
@@ -77,8 +77,6 @@ int cmd_train(int argc, char** argv) {
   opt.resume = a.get("resume", "");
   opt.encoder_checkpoint = a.get("encoder", "");
   opt.init = a.get("init", "");
-  if (!opt.init.empty() && !opt.encoder_checkpoint.empty())
-    throw UsageError("--init and --encoder exclude each other (the initial model holds its encoder)");
   if (!opt.init.empty() && !opt.resume.empty())
     throw UsageError("--init and --resume exclude each other (a resumed run continues its own weights)");
   opt.split = a.get("split", "train");

@@ -10,5 +10,6 @@ target_sources(sl_model PRIVATE
   eval_report.cpp
   report_merge.cpp
   trace_checks.cpp
+  ground.cpp
   realism.cpp
   object_shares.cpp)

@@ -3,6 +3,8 @@
 // is a difference of the worlds, not of the bookkeeping.
 #include "model/analysis/realism.h"
 
+#include "model/analysis/ground.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -14,15 +16,6 @@
 namespace model {
 
 namespace {
-
-double quantile(std::vector<double> v, double q) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const size_t i = static_cast<size_t>(pos);
-  if (i + 1 >= v.size()) return v.back();
-  return v[i] + (pos - static_cast<double>(i)) * (v[i + 1] - v[i]);
-}
 
 double median(const std::vector<double>& v) { return quantile(v, 0.5); }
 
@@ -81,19 +74,9 @@ const std::vector<double>& realism_distance_edges() {
 }
 
 std::vector<bool> realism_ground_mask(const std::vector<LidarPoint>& points) {
-  // The cell's (i, j) packed into one key; far or non-finite coordinates share the edge cells
-  // (a float-to-integer cast out of range is undefined).
-  auto cell = [](float v) {
-    const double c = std::floor(double(v) / kRealismGroundCell);
-    return static_cast<uint32_t>(static_cast<int32_t>(c >= -2e9 && c <= 2e9 ? c : (c > 0 ? 2e9 : -2e9)));
-  };
-  auto key = [&](const LidarPoint& p) { return (uint64_t(cell(p.x)) << 32) | uint64_t(cell(p.y)); };
-  std::unordered_map<uint64_t, std::vector<double>> cells;
-  for (const LidarPoint& p : points) cells[key(p)].push_back(p.z);
-  std::unordered_map<uint64_t, double> level;
-  for (auto& [k, zs] : cells) level[k] = quantile(std::move(zs), 0.05) + kRealismGroundLift;
+  const std::vector<float> level = ground_levels(points);
   std::vector<bool> ground(points.size());
-  for (size_t i = 0; i < points.size(); ++i) ground[i] = points[i].z <= level[key(points[i])];
+  for (size_t i = 0; i < points.size(); ++i) ground[i] = points[i].z <= level[i] + kRealismGroundLift;
   return ground;
 }
 

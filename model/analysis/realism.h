@@ -16,8 +16,7 @@ constexpr int kRealismRings = 32;
 constexpr int kRealismHeightBins = 36;        // sensor-frame z from -3 m in 0.25 m bins
 constexpr double kRealismHeightLo = -3.0, kRealismHeightStep = 0.25;
 constexpr int kRealismIntensityBins = 16;     // log-like edges, see realism_intensity_edges()
-constexpr double kRealismGroundCell = 4.0;    // ground: 5th percentile of z per 4 m cell
-constexpr double kRealismGroundLift = 0.3;    // ... plus 0.3 m
+constexpr double kRealismGroundLift = 0.3;    // ground: ground_levels() (analysis/ground.h) + 0.3 m
 constexpr double kRealismObjectRange = 50.0;  // objects farther than this are not counted
 // Points nearer than this (BEV) to the sensor are the ego's body and, on nuScenes scans, the
 // placeholders written for rays without a return; "returns" below are the points beyond.

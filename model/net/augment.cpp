@@ -110,4 +110,23 @@ std::vector<LidarPoint> training_points(const Scene& scene, const PointAugment& 
   return augment_points(scene.points, a, key);
 }
 
+std::vector<LidarPoint> turn_points(const std::vector<LidarPoint>& points, double yaw, bool mirror) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  std::vector<LidarPoint> out(points);
+  for (LidarPoint& p : out) {
+    const double x = p.x, y = mirror ? -double(p.y) : double(p.y);
+    p.x = static_cast<float>(c * x - s * y);
+    p.y = static_cast<float>(s * x + c * y);
+  }
+  return out;
+}
+
+ScanTurn scan_turn(uint64_t seed, int64_t step) {
+  SimRng rng(sim_mix(sim_mix(seed, sim_tag("turn")), static_cast<uint64_t>(step)));
+  ScanTurn t;
+  t.yaw = rng.uniform(0.0, 2.0 * M_PI);
+  t.mirror = rng.chance(0.5);
+  return t;
+}
+
 }  // namespace model

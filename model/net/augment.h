@@ -2,7 +2,7 @@
 // scale and offset, and thinning of beams. Boxes, QA records and their targets are not
 // touched, so a training step sees the original scene's questions and answers. Nothing
 // moves the scene's geometry (no flips or rotations): relations are ego-relative and would
-// need the QA to be regenerated. Torch-free.
+// need the QA to be regenerated (turn_points below is for per-point labels only). Torch-free.
 #pragma once
 
 #include <cstdint>
@@ -35,5 +35,21 @@ std::vector<LidarPoint> augment_points(const std::vector<LidarPoint>& points, co
 // per (seed, scan, step) when `a` is enabled, else the scan itself. The scene, its boxes
 // and the questions built from it are left as they are. step < 0: the frozen-encoder cache.
 std::vector<LidarPoint> training_points(const Scene& scene, const PointAugment& a, uint64_t seed, int64_t step);
+
+// For training on per-point labels only (encoder pretraining): the scan turned about the
+// sensor's z axis by `yaw` (radians, counter-clockwise), after mirroring it across the x axis
+// (y -> -y) when `mirror`. Count, order, z, intensity and ring are kept, so per-point labels
+// stay aligned. It teaches the segmentation head that a car is a car wherever it stands,
+// instead of where the simulator's roads put cars. Never for QA training: the relations are
+// ego-relative, and a turned scan would change "left" and "in front".
+std::vector<LidarPoint> turn_points(const std::vector<LidarPoint>& points, double yaw, bool mirror);
+
+// The turn of pretraining step `step`: a yaw uniform in [0, 2 pi) and a mirror half the time,
+// the same for the same (seed, step).
+struct ScanTurn {
+  double yaw = 0;
+  bool mirror = false;
+};
+ScanTurn scan_turn(uint64_t seed, int64_t step);
 
 }  // namespace model

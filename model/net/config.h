@@ -42,6 +42,10 @@ struct NetConfig {
   // no-return placeholders a nuScenes scan holds near the origin (the devkit's remove_close).
   float near_range = 1.6f;
   float range_z_min = -4.0f, range_z_max = 4.0f;
+  // The height input of each point [ours]: false = its sensor-frame z (the paper's), true = its
+  // height above the ground level of its 4 m cell (model/analysis/ground.h, reach 1), so that
+  // a road that rises or falls away from the sensor does not change what an object looks like.
+  bool height_above_ground = false;
   int num_seg_classes = 32;             // pretraining head: nuScenes lidarseg category indices
   int max_tokens = 768;                 // cap on point tokens P handed to the LM / PRL
 

@@ -6,6 +6,7 @@
 #include <random>
 
 #include "model/dataset.h"
+#include "model/net/augment.h"
 #include "model/net/checkpoint.h"
 #include "model/net/spatial_lm.h"
 #include "model/net/train_util.h"
@@ -26,7 +27,8 @@ PretrainSummary pretrain_encoder(const NetConfig& cfg, std::vector<Scene>& scene
   for (auto& s : scenes)
     if (!s.lidarseg_path.empty()) usable.push_back(&s);
   log.line("pretraining the encoder on " + std::to_string(usable.size()) + " labelled scans (" +
-           std::to_string(scenes.size() - usable.size()) + " without per-point labels skipped)");
+           std::to_string(scenes.size() - usable.size()) + " without per-point labels skipped)" +
+           (opt.turn ? "; each scan turned by a random yaw and mirrored half the time" : ""));
   if (usable.empty()) throw std::runtime_error("no keyframe has per-point labels (lidarseg); run `spatiallidar sim` data");
 
   torch::optim::AdamW optim(enc->parameters(), torch::optim::AdamWOptions(opt.lr)
@@ -62,7 +64,13 @@ PretrainSummary pretrain_encoder(const NetConfig& cfg, std::vector<Scene>& scene
         continue;
       }
       VoxelHierarchy h;
-      auto in = scan_to_input(sc.points, cfg, &h);
+      EncoderInput in;
+      if (opt.turn) {
+        const ScanTurn t = scan_turn(cfg.seed, step);
+        in = scan_to_input(turn_points(sc.points, t.yaw, t.mirror), cfg, &h);
+      } else {
+        in = scan_to_input(sc.points, cfg, &h);
+      }
       if (!had) sc.points.clear();
       auto y = final_voxel_labels(h, labels, cfg.num_seg_classes);  // (V_L)
       static_cast<torch::optim::AdamWOptions&>(optim.param_groups()[0].options()).lr(opt.lr * cosine_lr_factor(step, total, warmup));

@@ -1,11 +1,16 @@
 // The SpatialLiDAR-LM module: projector, prefix sharing, coordinate heads.
 #include "model/net/spatial_lm.h"
 
+#include "model/analysis/ground.h"
+
 namespace model::net {
 
 EncoderInput scan_to_input(const std::vector<LidarPoint>& points, const NetConfig& cfg, VoxelHierarchy* keep) {
+  std::vector<float> ground;
+  if (cfg.height_above_ground) ground = ground_levels(points, /*reach=*/1);
   auto h = build_voxel_hierarchy(points, cfg.grid_size, static_cast<int>(cfg.enc_channels.size()), cfg.range_xy,
-                                 cfg.range_z_min, cfg.range_z_max, cfg.near_range);
+                                 cfg.range_z_min, cfg.range_z_max, cfg.near_range,
+                                 cfg.height_above_ground ? &ground : nullptr);
   if (h.kept_points.empty()) throw std::runtime_error("scan has no points inside the model's range (|x|,|y| <= " +
                                                       std::to_string(cfg.range_xy) + " m)");
   auto in = to_encoder_input(h);

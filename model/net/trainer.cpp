@@ -80,6 +80,22 @@ void check_resume(const TrainState& st, int64_t total, const std::string& digest
 
 // The weights the run starts from: the run it resumes (returned, with its state and optimizer),
 // a trained model (--init), a pretrained encoder, or the initialisation.
+// An encoder trained on one input (grid, range, height feature) gives wrong tokens on another,
+// with every tensor shape the same: refuse it by name.
+void check_same_encoder_input(const NetConfig& enc, const NetConfig& cfg, const std::string& path) {
+  auto differ = [&](const char* field, double a, double b) {
+    if (a != b)
+      throw std::runtime_error(path + ": the encoder was trained with " + field + " = " + std::to_string(a) +
+                               ", the training config has " + std::to_string(b));
+  };
+  differ("grid_size", enc.grid_size, cfg.grid_size);
+  differ("range_xy", enc.range_xy, cfg.range_xy);
+  differ("range_z_min", enc.range_z_min, cfg.range_z_min);
+  differ("range_z_max", enc.range_z_max, cfg.range_z_max);
+  differ("near_range", enc.near_range, cfg.near_range);
+  differ("height_above_ground", enc.height_above_ground, cfg.height_above_ground);
+}
+
 Checkpoint load_start_weights(SpatialLm& model, const Tokenizer& tok, const NetConfig& cfg, const TrainOptions& opt,
                               Logger& log) {
   if (!opt.resume.empty()) {
@@ -93,21 +109,23 @@ Checkpoint load_start_weights(SpatialLm& model, const Tokenizer& tok, const NetC
     return ck;
   }
   if (!opt.init.empty()) {
-    if (!opt.encoder_checkpoint.empty()) throw std::invalid_argument("train: an initial model and an encoder checkpoint exclude each other");
     auto init = read_checkpoint(opt.init);
     if (init.kind != "model") throw std::runtime_error(opt.init + ": expected a trained model checkpoint, found kind '" + init.kind + "'");
     check_vocabulary(init, tok, opt.init);
+    if (opt.encoder_checkpoint.empty()) check_same_encoder_input(init.config, cfg, opt.init);  // it keeps its encoder
     std::vector<std::string> fresh;
     load_tensors(*model, init, opt.init, "", &fresh);
     std::string names;
     for (const auto& n : fresh) names += (names.empty() ? "" : ", ") + n;
     log.line("initialised from " + opt.init + " (" + variant_name(init.config.variant) + ")" +
              (fresh.empty() ? std::string() : "; new tensors: " + names));
-  } else if (!opt.encoder_checkpoint.empty()) {
+  }
+  if (!opt.encoder_checkpoint.empty()) {  // with --init: that model's encoder is replaced
     auto enc = read_checkpoint(opt.encoder_checkpoint);
     if (enc.kind != "encoder") throw std::runtime_error(opt.encoder_checkpoint + ": expected an encoder checkpoint, found kind '" + enc.kind + "'");
+    check_same_encoder_input(enc.config, cfg, opt.encoder_checkpoint);
     load_tensors(*model, enc, opt.encoder_checkpoint, "encoder.");
-    log.line("encoder initialised from " + opt.encoder_checkpoint);
+    log.line("encoder initialised from " + opt.encoder_checkpoint + (opt.init.empty() ? "" : " (replacing the initial model's)"));
   }
   return {};
 }

@@ -63,6 +63,8 @@ struct PretrainOptions {
   float lr = 1e-3f;
   int64_t max_steps = 0;
   double time_budget_s = 0;
+  bool turn = false;                // each step's scan turned by a random yaw and mirrored half
+                                    // the time (turn_points in augment.h); labels stay aligned
   bool quiet = false;
 };
 

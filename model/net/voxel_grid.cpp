@@ -2,6 +2,8 @@
 #include "model/net/voxel_grid.h"
 
 #include <cmath>
+#include <stdexcept>
+#include <string>
 #include <unordered_map>
 
 #include "model/net/serialization.h"
@@ -38,7 +40,11 @@ void finish_level(VoxelLevel& lv, const std::unordered_map<uint64_t, int64_t>& i
 }  // namespace
 
 VoxelHierarchy build_voxel_hierarchy(const std::vector<LidarPoint>& points, float grid_size,
-                                     int num_levels, float range_xy, float z_min, float z_max, float near_range) {
+                                     int num_levels, float range_xy, float z_min, float z_max, float near_range,
+                                     const std::vector<float>* ground) {
+  if (ground && ground->size() != points.size())
+    throw std::invalid_argument("build_voxel_hierarchy: " + std::to_string(ground->size()) + " ground levels for " +
+                                std::to_string(points.size()) + " points");
   VoxelHierarchy h;
   VoxelLevel lv0;
   lv0.voxel_size = grid_size;
@@ -56,7 +62,7 @@ VoxelHierarchy build_voxel_hierarchy(const std::vector<LidarPoint>& points, floa
     lv0.from_prev.push_back(it->second);
     h.kept_points.push_back(static_cast<int64_t>(i));
     float inten = std::min(std::max(p.intensity, 0.0f), 255.0f) / 255.0f;
-    h.point_feats.insert(h.point_feats.end(), {p.x / range_xy, p.y / range_xy, p.z / 4.0f, inten, 1.0f});
+    h.point_feats.insert(h.point_feats.end(), {p.x / range_xy, p.y / range_xy, (ground ? p.z - (*ground)[i] : p.z) / 4.0f, inten, 1.0f});
     h.point_xyz.insert(h.point_xyz.end(), {p.x, p.y, p.z});
   }
   finish_level(lv0, index);

@@ -23,14 +23,18 @@ struct VoxelLevel {
 
 struct VoxelHierarchy {
   std::vector<int64_t> kept_points;  // (N_kept) indices into scene.points inside the range
-  std::vector<float> point_feats;    // (N_kept,5) x/R, y/R, z/4, intensity/255, 1 (flat)
+  std::vector<float> point_feats;    // (N_kept,5) x/R, y/R, h/4, intensity/255, 1 (flat); h = z or
+                                     // the height above ground (build_voxel_hierarchy)
   std::vector<float> point_xyz;      // (N_kept,3) metres (flat)
   std::vector<VoxelLevel> levels;    // level s has voxel size grid_size * 2^s
 };
 
 // Builds `num_levels` levels from points with |x|,|y| <= range_xy, z in [z_min, z_max] and a
-// horizontal distance from the sensor of at least `near_range`.
+// horizontal distance from the sensor of at least `near_range`. A point's input features are
+// (x/range_xy, y/range_xy, h/4, intensity/255, 1) with h its z, or z - ground[i] when `ground`
+// (one level per point of `points`) is given; the grid itself is always built on z.
 VoxelHierarchy build_voxel_hierarchy(const std::vector<LidarPoint>& points, float grid_size,
-                                     int num_levels, float range_xy, float z_min, float z_max, float near_range = 0.0f);
+                                     int num_levels, float range_xy, float z_min, float z_max, float near_range = 0.0f,
+                                     const std::vector<float>* ground = nullptr);
 
 }  // namespace model

@@ -2,6 +2,7 @@
 // comparison on two tiny simulated dataroots, and (when the real keyframe is present beside
 // the repository) the numbers of the real nuScenes keyframe.
 #include "model/analysis/realism.h"
+#include "model/analysis/ground.h"
 
 #include <gtest/gtest.h>
 
@@ -175,3 +176,24 @@ TEST(Realism, RealKeyframeNumbers) {
 }
 
 }  // namespace
+
+// The ground rule: the 5th percentile of z in each 4 m cell; with reach 1 a cell that holds
+// only a raised surface (a roof, a canopy) takes the lowest level of the cells around it.
+TEST(Ground, FifthPercentilePerCellAndReachTakesTheGroundBeside) {
+  std::vector<model::LidarPoint> pts;
+  for (int k = 0; k < 101; ++k) pts.push_back({1.0f, 1.0f, -2.0f + 0.01f * k, 0, 0});  // cell (0,0): z -2..-1
+  for (int k = 0; k < 20; ++k) pts.push_back({5.0f, 1.0f, 0.5f, 0, 0});               // cell (1,0): only a roof
+  const auto own = model::ground_levels(pts);
+  EXPECT_NEAR(own[0], -2.0f + 0.05f, 1e-5);  // 5th percentile of 101 evenly spaced values
+  EXPECT_NEAR(own[101], 0.5f, 1e-6);
+  const auto reached = model::ground_levels(pts, 1);
+  EXPECT_NEAR(reached[101], -1.95f, 1e-5);
+  EXPECT_NEAR(reached[0], -1.95f, 1e-5);
+  EXPECT_NEAR(model::quantile({3, 1, 2}, 0.5), 2.0, 1e-12);
+  EXPECT_EQ(model::quantile({}, 0.5), 0.0);
+  // realism's ground mask is that level plus 0.3 m
+  const auto mask = model::realism_ground_mask(pts);
+  EXPECT_TRUE(mask[0]);
+  EXPECT_FALSE(mask[100]);  // z = -1.0 is above -1.95 + 0.3
+  EXPECT_TRUE(mask[101]);   // the roof cell's own level
+}

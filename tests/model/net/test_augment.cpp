@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "model/net/examples.h"
 #include "model/net/tokenizer.h"
 #include "synthetic.h"
@@ -95,6 +97,49 @@ TEST(Augment, BadSpecNamesTheField) {
   EXPECT_THROW(model::parse_point_augment("jitter=abc"), std::invalid_argument);
   EXPECT_THROW(model::parse_point_augment("mirror=1"), std::invalid_argument);
   EXPECT_THROW(model::parse_point_augment("scale=1.2:0.8"), std::invalid_argument);
+}
+
+
+// The pretraining turn (per-point labels only): a quarter turn maps +x to +y, the mirror flips
+// y first, and count, order, z, intensity and ring are kept, so label k still names point k.
+TEST(Turn, RotatesAboutZAndKeepsEverythingButXY) {
+  std::vector<model::LidarPoint> pts{{2.f, 0.f, -1.5f, 40.f, 3.f}, {0.f, 3.f, 0.5f, 200.f, 17.f}, {1.f, 1.f, 2.f, 0.f, 31.f}};
+  const auto quarter = model::turn_points(pts, M_PI / 2, false);
+  ASSERT_EQ(quarter.size(), pts.size());
+  EXPECT_NEAR(quarter[0].x, 0.f, 1e-6);
+  EXPECT_NEAR(quarter[0].y, 2.f, 1e-6);
+  EXPECT_NEAR(quarter[1].x, -3.f, 1e-6);
+  EXPECT_NEAR(quarter[1].y, 0.f, 1e-6);
+  const auto mirrored = model::turn_points(pts, 0.0, true);
+  EXPECT_FLOAT_EQ(mirrored[1].y, -3.f);
+  EXPECT_FLOAT_EQ(mirrored[2].x, 1.f);
+  for (size_t i = 0; i < pts.size(); ++i) {
+    for (const auto* out : {&quarter, &mirrored}) {
+      EXPECT_EQ((*out)[i].z, pts[i].z);
+      EXPECT_EQ((*out)[i].intensity, pts[i].intensity);
+      EXPECT_EQ((*out)[i].ring, pts[i].ring);
+      EXPECT_NEAR(std::hypot((*out)[i].x, (*out)[i].y), std::hypot(pts[i].x, pts[i].y), 1e-5);  // range kept
+    }
+  }
+}
+
+TEST(Turn, EachStepDrawsItsOwnTurnTheSameForTheSameSeed) {
+  int mirrored = 0;
+  double lo = 10, hi = -10;
+  for (int64_t step = 0; step < 400; ++step) {
+    const auto t = model::scan_turn(7, step), again = model::scan_turn(7, step);
+    EXPECT_EQ(t.yaw, again.yaw);
+    EXPECT_EQ(t.mirror, again.mirror);
+    ASSERT_GE(t.yaw, 0.0);
+    ASSERT_LT(t.yaw, 2 * M_PI);
+    lo = std::min(lo, t.yaw), hi = std::max(hi, t.yaw);
+    mirrored += t.mirror;
+  }
+  EXPECT_LT(lo, 0.2);  // the draws cover the circle
+  EXPECT_GT(hi, 2 * M_PI - 0.2);
+  EXPECT_GT(mirrored, 140);
+  EXPECT_LT(mirrored, 260);
+  EXPECT_NE(model::scan_turn(7, 3).yaw, model::scan_turn(8, 3).yaw);
 }
 
 }  // namespace

@@ -144,3 +144,29 @@ TEST(Shapes, PointsNearTheSensorAreDropped) {
   EXPECT_EQ(all.kept_points.size(), pts.size());
   EXPECT_FLOAT_EQ(model::default_config().near_range, 1.6f);
 }
+
+// height_above_ground: the third input feature is the point's height above its cell's ground
+// level instead of its z, and the grid is unchanged. A scan on a road 2 m lower then gives the
+// same features as on the original road.
+TEST(Shapes, HeightAboveGroundMakesTheFeaturesIndependentOfTheRoadLevel) {
+  std::vector<model::LidarPoint> flat, low;
+  for (int i = 0; i < 40; ++i)
+    for (int j = 0; j < 40; ++j) flat.push_back({5.0f + 0.1f * i, 5.0f + 0.1f * j, -1.8f, 10, 0});  // one 4 m cell of road
+  for (int k = 0; k < 10; ++k) flat.push_back({6.0f, 6.0f, -1.8f + 0.15f * k, 30, 0});            // a post on it
+  for (auto p : flat) low.push_back({p.x, p.y, p.z - 2.0f, p.intensity, p.ring});
+  model::NetConfig cfg = model::tiny_config();
+  cfg.height_above_ground = true;
+  model::VoxelHierarchy hf, hl;
+  model::net::scan_to_input(flat, cfg, &hf);
+  model::net::scan_to_input(low, cfg, &hl);
+  ASSERT_EQ(hf.point_feats.size(), hl.point_feats.size());
+  for (size_t i = 0; i < hf.point_feats.size(); ++i) EXPECT_NEAR(hf.point_feats[i], hl.point_feats[i], 1e-5) << i;
+  EXPECT_NEAR(hf.point_feats[2], 0.0f, 1e-5);                     // a road point: at the ground
+  const size_t top = (hf.kept_points.size() - 1) * 5 + 2;          // the post's top: 1.35 m up
+  EXPECT_NEAR(hf.point_feats[top], 1.35f / 4.0f, 1e-5);
+  cfg.height_above_ground = false;  // the paper's input: sensor-frame z
+  model::VoxelHierarchy hz;
+  model::net::scan_to_input(low, cfg, &hz);
+  EXPECT_NEAR(hz.point_feats[2], -3.8f / 4.0f, 1e-5);
+  EXPECT_EQ(hz.levels[0].grid, hl.levels[0].grid);  // the grid is built on z either way
+}

@@ -10,6 +10,8 @@
 #include <unistd.h>
 
 #include "model/net/checkpoint.h"
+#include "model/net/encoder.h"
+#include "model/net/tokenizer.h"
 #include "model/net/trainer.h"
 #include "synthetic.h"
 
@@ -208,6 +210,76 @@ TEST_F(TrainResume, InitStartsANewVariantFromAnotherVariantsModel) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(base.out), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("shape"), std::string::npos) << e.what();
+  }
+}
+
+// --init with --encoder: the initial model's encoder is replaced by the encoder checkpoint's
+// tensors, and everything else (projector, LM, heads) is the initial model's.
+TEST_F(TrainResume, InitWithAnEncoderReplacesOnlyTheEncoder) {
+  const auto base = options("base");
+  train(base);
+  const auto from = model::net::read_checkpoint(base.out);
+
+  model::NetConfig other = cfg_;
+  other.seed = cfg_.seed + 17;  // an encoder with other weights
+  torch::manual_seed(other.seed);
+  model::net::PointEncoder enc(other);
+  model::net::Checkpoint ek;
+  ek.kind = "encoder";
+  ek.config = other;
+  ek.vocabulary = model::Tokenizer().words();
+  ek.tensors = model::net::module_tensors(*enc);
+  const std::string enc_path = (dir_ / "other_encoder.ckpt").string();
+  model::net::save_checkpoint(enc_path, ek);
+
+  auto init = options("replaced");
+  init.init = base.out;
+  init.encoder_checkpoint = enc_path;
+  init.max_steps = 0;
+  cfg_.epochs = 0;  // no step: the saved weights are the initial ones
+  train(init);
+  const auto got = model::net::read_checkpoint(init.out);
+  std::map<std::string, torch::Tensor> by_name(got.tensors.begin(), got.tensors.end());
+  int replaced = 0, kept = 0;
+  for (const auto& [name, t] : ek.tensors) {
+    ASSERT_TRUE(by_name.count("encoder." + name)) << name;
+    EXPECT_TRUE(torch::equal(by_name["encoder." + name], t)) << name;
+    ++replaced;
+  }
+  bool some_encoder_tensor_differs = false;
+  for (const auto& [name, t] : from.tensors) {
+    ASSERT_TRUE(by_name.count(name)) << name;
+    if (name.rfind("encoder.", 0) == 0) {
+      some_encoder_tensor_differs |= !torch::equal(by_name[name], t);
+    } else {
+      EXPECT_TRUE(torch::equal(by_name[name], t)) << name;
+      ++kept;
+    }
+  }
+  EXPECT_TRUE(some_encoder_tensor_differs);
+  EXPECT_GT(replaced, 0);
+  EXPECT_GT(kept, 0);
+  std::ifstream log(init.out + ".log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("replacing the initial model's"), std::string::npos) << text;
+}
+
+// An encoder (or an initial model that keeps its own) trained on another height input is
+// refused by name: every shape is the same, but its tokens would be wrong.
+TEST_F(TrainResume, RefusesAnEncoderTrainedOnAnotherHeightInput) {
+  const auto base = options("base");
+  train(base);
+  auto init = options("other_input");
+  init.init = base.out;
+  init.max_steps = 0;
+  cfg_.height_above_ground = !cfg_.height_above_ground;
+  cfg_.epochs = 0;
+  try {
+    train(init);
+    ADD_FAILURE() << "an initial model with another height input was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(base.out), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("height_above_ground"), std::string::npos) << e.what();
   }
 }
 
