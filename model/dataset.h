@@ -33,7 +33,9 @@ struct Dataset {
   int skipped_keyframes = 0;
 };
 
-// Parses "nuscenes" | "kitti" | "pcd"; throws DataError otherwise.
+// Every format, in the order of DataFormat, by name: "nuscenes", "kitti", "pcd".
+const std::vector<std::string>& format_names();
+// Parses one of format_names(); throws DataError otherwise.
 DataFormat parse_format(const std::string& name);
 const char* format_name(DataFormat f);
 

@@ -109,6 +109,11 @@ int cmd_train(int argc, char** argv) {
   data.scenes = std::move(ds.keyframes);
   data.records = model::read_qa_jsonl(a.required("qa"));
   auto sum = model::train_model(cfg, data, opt);
+  if (sum.stopped_before_first_step) {
+    std::fprintf(stderr, "spatiallidar train: interrupted while reading the scans, before the first step; nothing was "
+                         "saved%s\n", opt.resume.empty() ? "" : (" (" + opt.resume + " is as it was)").c_str());
+    return 130;
+  }
   std::printf("trained %lld/%lld steps on %d questions (%d scans) in %.1f s -> %s\n",
               static_cast<long long>(sum.steps), static_cast<long long>(sum.total_steps), sum.questions, sum.scans,
               sum.seconds, opt.out.c_str());

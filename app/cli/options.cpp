@@ -1,5 +1,8 @@
 #include "app/cli/options.h"
 
+#include "model/dataset.h"
+#include "model/text.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdio>
@@ -58,12 +61,7 @@ std::string OptionDef::expected() const {
     case OptionKind::text:
     case OptionKind::flag: return "";
     case OptionKind::path: return "a path";
-    case OptionKind::choice: {
-      std::string s;
-      for (size_t i = 0; i < choices.size(); ++i)
-        s += (i == 0 ? "" : i + 1 == choices.size() ? " or " : ", ") + choices[i];
-      return s;
-    }
+    case OptionKind::choice: return model::join_alternatives(choices);
     case OptionKind::integer:
     case OptionKind::real: break;
   }
@@ -140,7 +138,7 @@ namespace opt {
 
 const OptionDef dataroot = path_option("dataroot", "DIR", "dataset root (nuScenes: holds the version folder, e.g. v1.0-mini/)");
 const OptionDef version = text_option("version", "V", "nuScenes table folder; found by itself when the dataroot holds one");
-const OptionDef format = choice_option("format", "dataset layout (default nuscenes)", {"nuscenes", "kitti", "pcd"});
+const OptionDef format = choice_option("format", "dataset layout (default nuscenes)", model::format_names());
 const OptionDef qa = path_option("qa", "FILE", "QA records (JSONL, docs/qa_rules.md)");
 const OptionDef checkpoint = path_option("checkpoint", "FILE", "model checkpoint (default: the shipped model)");
 const OptionDef traces = path_option("traces", "FILE", "traces JSONL (docs/traces.md)");

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "app/cli/args.h"
+#include "model/text.h"
 
 namespace app {
 
@@ -16,6 +17,13 @@ constexpr const char* kUsage =
     "  docs/backend.md) is started on the same dataroot, e.g.\n"
     "  --backend \"spatiallidar serve --checkpoint C --dataroot D\"; the Live panel's Restart\n"
     "  backend starts one again after it was stopped.\n";
+
+// "points, boxes, ..., rings, hops": every name --layers takes besides "none".
+std::string layer_key_list() {
+  std::string s;
+  for (const char* k : kLayerKeys) s += std::string(k) + ", ";
+  return s + kHopsLayerKey;
+}
 
 // The studio's flags: the dataset, QA, checkpoint and traces ones are the CLI's (app::opt).
 std::vector<OptionDef> studio_options() {
@@ -33,16 +41,14 @@ std::vector<OptionDef> studio_options() {
                   "seconds a backend has for each request (default 30); then it is stopped", 0, 86400, true, false),
       path_option("screenshot", "FILE", "render the whole UI once through OSMesa (no display needed) and exit"),
       text_option("select", "ID", "the QA record selected at start"),
-      choice_option("layout", "the panels' layout (default triage)", {"triage", "live", "annotate"}),
+      choice_option("layout", "the panels' layout (default triage)", layout_names()),
       text_option("size", "WxH", "window size, from 320x240 to 8192x8192 (default 1280x800)"),
       choice_option("colour", "initial point colouring (default height)", {"height", "intensity", "a_i", "beta"}),
       int_option("bench-frames", "N", "draw N frames with every layer on and print the median frame time", 0, 1e6),
       int_option("bench-sweeps", "K", "aggregate K copies of the scan for the benchmark (default 1)", 1, 50),
       int_option("frames", "N", "quit after N frames (scripted runs; 0 = run until closed)", 0, 1e9),
       path_option("ui-map", "FILE", "write the rectangles of the main widgets as JSON (scripted GUI tests)"),
-      text_option("layers", "L1,L2,...",
-                  "canvas layers shown at start: points, boxes, proposals, n_ref, arrows, pred_truth, rings, "
-                  "hops, or none (default: all)"),
+      text_option("layers", "L1,L2,...", "canvas layers shown at start: " + layer_key_list() + ", or none (default: all)"),
       switch_option("live", "run the checkpoint(s) on the selected record at start-up (as the Live panel's "
                             "button does) and print the answer"),
       text_option("ask", "Q", "ask the checkpoint(s) the question Q about the shown scan at start-up"),
@@ -76,11 +82,17 @@ const char* layout_name(Layout l) {
   return "triage";
 }
 
+const std::vector<std::string>& layout_names() {
+  static const std::vector<std::string> names{layout_name(Layout::triage), layout_name(Layout::live),
+                                              layout_name(Layout::annotate)};
+  return names;
+}
+
 Layout layout_from_name(const std::string& name) {
-  if (name == "triage") return Layout::triage;
-  if (name == "live") return Layout::live;
-  if (name == "annotate") return Layout::annotate;
-  throw UsageError("--layout: expected triage, live or annotate, got '" + name + "'");
+  const auto& names = layout_names();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (name == names[i]) return static_cast<Layout>(i);
+  throw UsageError("--layout: expected " + model::join_alternatives(names) + ", got '" + name + "'");
 }
 
 StudioArgs parse_studio_args(int argc, char** argv) {
@@ -123,8 +135,7 @@ StudioArgs parse_studio_args(int argc, char** argv) {
       bool known = key == "none" || key == kHopsLayerKey;
       for (const char* k : kLayerKeys) known = known || key == k;
       if (!known)
-        throw UsageError("--layers: unknown layer '" + key +
-                         "' (points, boxes, proposals, n_ref, arrows, pred_truth, rings, hops, none)");
+        throw UsageError("--layers: unknown layer '" + key + "' (" + layer_key_list() + ", none)");
       a = b + 1;
     }
   }

@@ -5,13 +5,16 @@
 #include <array>
 
 #include <string>
+#include <vector>
 
 namespace app {
 
 enum class Layout { triage, live, annotate };
 
 const char* layout_name(Layout l);
-// "triage" | "live" | "annotate"; throws UsageError otherwise.
+// Every layout by name, in the order of Layout: the choices of --layout.
+const std::vector<std::string>& layout_names();
+// One of layout_names(); throws UsageError otherwise.
 Layout layout_from_name(const std::string& name);
 
 // Command-line names of the canvas layers, in the order of the number keys 1..7.

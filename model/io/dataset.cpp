@@ -4,14 +4,21 @@
 #include <filesystem>
 
 #include "model/io/parsers.h"
+#include "model/text.h"
 
 namespace model {
 
+const std::vector<std::string>& format_names() {
+  static const std::vector<std::string> names{format_name(DataFormat::nuscenes), format_name(DataFormat::kitti),
+                                              format_name(DataFormat::pcd)};
+  return names;
+}
+
 DataFormat parse_format(const std::string& name) {
-  if (name == "nuscenes") return DataFormat::nuscenes;
-  if (name == "kitti") return DataFormat::kitti;
-  if (name == "pcd") return DataFormat::pcd;
-  throw DataError("unknown dataset format '" + name + "' (expected nuscenes, kitti or pcd)");
+  const auto& names = format_names();
+  for (size_t i = 0; i < names.size(); ++i)
+    if (name == names[i]) return static_cast<DataFormat>(i);
+  throw DataError("unknown dataset format '" + name + "' (expected " + join_alternatives(names) + ")");
 }
 
 const char* format_name(DataFormat f) {

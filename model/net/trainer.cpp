@@ -149,7 +149,8 @@ std::map<std::string, ScanItem> group_by_scan(TrainData& data, const RecordIndex
 
 // Every scan is read once before the first step: a damaged one skips its keyframe. With a
 // frozen encoder the same pass caches the scan's point tokens.
-void read_scans(std::map<std::string, ScanItem>& items, SpatialLm& model, const NetConfig& cfg,
+// False when stop_requested() said so before every scan was read (nothing trained yet).
+bool read_scans(std::map<std::string, ScanItem>& items, SpatialLm& model, const NetConfig& cfg,
                 const TrainOptions& opt, Logger& log) {
   using clock = std::chrono::steady_clock;
   torch::NoGradGuard ng;
@@ -157,6 +158,11 @@ void read_scans(std::map<std::string, ScanItem>& items, SpatialLm& model, const 
   size_t done = 0, skipped = 0;
   const size_t n = items.size();
   for (auto it = items.begin(); it != items.end(); ++done) {
+    if (opt.stop_requested && opt.stop_requested()) {
+      log.line("stopped while reading the scans (" + std::to_string(done) + " of " + std::to_string(n) +
+               "), before the first step: nothing was trained or saved");
+      return false;
+    }
     ScanItem& item = it->second;
     Scene& sc = *item.scene;
     const bool had = !sc.points.empty();
@@ -176,6 +182,7 @@ void read_scans(std::map<std::string, ScanItem>& items, SpatialLm& model, const 
                    std::chrono::duration<double>(clock::now() - tc).count(), "");
   }
   if (skipped) log.line(std::to_string(skipped) + " of " + std::to_string(n) + " scans could not be read and were skipped");
+  return true;
 }
 
 // AdamW over the LM and heads (and the encoder at its own LR when it trains), with the
@@ -280,7 +287,13 @@ TrainSummary train_model(const NetConfig& cfg, TrainData& data, const TrainOptio
   std::map<std::string, ScanItem> items = group_by_scan(data, index, opt, cfg, tok, missing);
   if (cfg.freeze_encoder)
     for (auto& p : model->encoder_parameters()) p.set_requires_grad(false);
-  read_scans(items, model, cfg, opt, log);
+  if (!read_scans(items, model, cfg, opt, log)) {
+    TrainSummary stopped;
+    stopped.steps = resume_ck.state.step;  // a resumed run's checkpoint is left as it was
+    stopped.interrupted = stopped.stopped_before_first_step = true;
+    stopped.seconds = std::chrono::duration<double>(clock::now() - t0).count();
+    return stopped;
+  }
   std::vector<ScanItem*> scans;
   int nq = 0;
   for (auto& kv : items) { scans.push_back(&kv.second); nq += static_cast<int>(kv.second.questions.size()); }

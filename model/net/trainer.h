@@ -50,6 +50,7 @@ struct TrainSummary {
   double seconds = 0;
   std::vector<double> loss_per_step;  // mean loss of each optimiser step this run
   bool interrupted = false;           // stopped by stop_requested or the time budget
+  bool stopped_before_first_step = false;  // ... while reading the scans: nothing was saved
   std::string data_digest;            // what the run trained on (see train_model)
 };
 

@@ -283,4 +283,21 @@ TEST_F(TrainResume, RefusesAnEncoderTrainedOnAnotherHeightInput) {
   }
 }
 
+// A stop asked for while the scans are read (the frozen encoder's token cache can take
+// minutes) ends the run at once: no step, nothing saved.
+TEST_F(TrainResume, StopWhileReadingTheScansSavesNothing) {
+  auto o = options("stopped_early");
+  int asked = 0;
+  o.stop_requested = [&] { return ++asked > 3; };  // during the fourth scan of ten
+  const auto sum = train(o);
+  EXPECT_TRUE(sum.stopped_before_first_step);
+  EXPECT_TRUE(sum.interrupted);
+  EXPECT_EQ(sum.steps, 0);
+  EXPECT_EQ(asked, 4);
+  EXPECT_FALSE(fs::exists(o.out));
+  std::ifstream log(o.out + ".log");
+  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("stopped while reading the scans (3 of"), std::string::npos) << text;
+}
+
 }  // namespace
