@@ -6,7 +6,6 @@
 #include <cerrno>
 #include <cstring>
 #include <fstream>
-#include <sstream>
 
 #include "model/dataset.h"
 
@@ -33,10 +32,13 @@ std::string read_file(const std::string& path) {
   if (const std::string p = input_problem(path); !p.empty()) throw DataError(p);
   std::ifstream in(path, std::ios::binary);
   if (!in) throw DataError(path + ": cannot open file (" + std::strerror(errno) + ")");
-  std::ostringstream os;
-  os << in.rdbuf();  // an empty file sets os's failbit, which is no error
+  std::string data;
+  struct stat st{};
+  if (::stat(path.c_str(), &st) == 0 && S_ISREG(st.st_mode)) data.reserve(static_cast<size_t>(st.st_size));
+  char chunk[1 << 16];  // a FIFO has no size: read until its end
+  while (in.read(chunk, sizeof chunk) || in.gcount() > 0) data.append(chunk, static_cast<size_t>(in.gcount()));
   if (in.bad()) throw DataError(path + ": read error");
-  return os.str();
+  return data;
 }
 
 }  // namespace model
