@@ -58,6 +58,7 @@ class TrainResume : public ::testing::Test {
   }
 
   static constexpr int64_t kTotal = 9;
+  static constexpr int kScans = 10;  // the synthetic set's scans: stop_requested is polled once for each
   fs::path dir_;
   model::testing::SyntheticSet set_;
   model::NetConfig cfg_;
@@ -70,7 +71,7 @@ TEST_F(TrainResume, InterruptedThenResumedEqualsUninterrupted) {
 
   auto first = options("parts");
   int polls = 0;
-  first.stop_requested = [&] { return ++polls == 5; };
+  first.stop_requested = [&] { return ++polls == kScans + 5; };  // once per scan read, then per step
   const auto a = train(first);
   ASSERT_TRUE(a.interrupted);
   ASSERT_EQ(a.steps, 5);
@@ -97,7 +98,7 @@ TEST_F(TrainResume, InterruptedThenResumedEqualsUninterrupted) {
 TEST_F(TrainResume, RefusesAnotherTotalOtherDataAndAnotherBuild) {
   auto first = options("run");
   int polls = 0;
-  first.stop_requested = [&] { return ++polls == 3; };
+  first.stop_requested = [&] { return ++polls == kScans + 3; };
   ASSERT_TRUE(train(first).interrupted);
 
   auto other_total = options("run");
