@@ -19,7 +19,8 @@ bool operator==(const TraceHop& a, const TraceHop& b) {
 
 static bool same_prl(const std::optional<PrlParams>& a, const std::optional<PrlParams>& b) {
   if (a.has_value() != b.has_value()) return false;
-  return !a || (a->r_agg == b->r_agg && a->r_nms == b->r_nms && a->M == b->M && a->seed_min_fg == b->seed_min_fg);
+  return !a || (a->r_agg == b->r_agg && a->r_nms == b->r_nms && a->M == b->M && a->seed_min_fg == b->seed_min_fg &&
+                 a->seed_objectness == b->seed_objectness);
 }
 
 static bool same_proposal(const TraceProposal& a, const TraceProposal& b) {
@@ -124,6 +125,10 @@ void write_prl(Out& o, const PrlParams& p) {
   if (p.seed_min_fg > 0) {  // absent: the paper's seeds
     o.key("seed_min_fg");
     o.num(p.seed_min_fg);
+  }
+  if (p.seed_objectness) {  // absent: no objectness gate
+    o.key("seed_objectness");
+    o.raw("true");
   }
   o.raw("}");
 }

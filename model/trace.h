@@ -34,6 +34,7 @@ struct PrlParams {
   float r_nms = 0;  // m, NMS radius between seeds
   int M = 0;        // maximum number of proposals
   float seed_min_fg = 0;  // foreground seed gate (docs/model.md); 0 = seeds from every token
+  bool seed_objectness = false;  // objectness seed gate (docs/model.md)
 };
 
 // One retrieval hop of a multi-hop answer (reference, intermediate, then target).

@@ -10,7 +10,7 @@ namespace model {
 namespace {
 
 // Bump the digit when the entry's layout or the Trace fields it holds change.
-const std::string kMagic = "SLTRIDX1";
+const std::string kMagic = "SLTRIDX2";  // 2: PrlParams::seed_objectness
 
 void put_xy(CacheWriter& w, const Vec2f& v) {
   w.f32(v[0]);
@@ -72,6 +72,7 @@ void put_summary(CacheWriter& w, const Trace& t) {
     w.f32(t.prl->r_nms);
     w.i32(t.prl->M);
     w.f32(t.prl->seed_min_fg);
+    w.boolean(t.prl->seed_objectness);
   }
   w.u64(t.hops.size());
   for (const TraceHop& h : t.hops) {
@@ -116,6 +117,7 @@ Trace get_summary(CacheReader& r) {
     p.r_nms = r.f32();
     p.M = r.i32();
     p.seed_min_fg = r.f32();
+    p.seed_objectness = r.boolean();
     t.prl = p;
   }
   t.hops.resize(r.count(21));

@@ -238,6 +238,10 @@ void read_prl(const json& j, Checker& ck, std::optional<PrlParams>& out) {
   if (const json* v = ck.find(*p, "prl", "M", true)) ck.integer(*v, "prl.M", 0, kMaxCount, prl.M);
   if (const json* v = ck.find(*p, "prl", "seed_min_fg", false))
     ck.real(*v, "prl.seed_min_fg", 0, 0.9999, prl.seed_min_fg);
+  if (const json* v = ck.find(*p, "prl", "seed_objectness", false)) {
+    if (v->is_boolean()) prl.seed_objectness = v->get<bool>();
+    else ck.bad("prl.seed_objectness", "true or false, " + got(*v));
+  }
   out = prl;
 }
 

@@ -50,7 +50,9 @@ std::vector<OptionDef> eval_options() {
           opt::quiet,
           opt::shard.with_help("evaluate the i-th (0-based) of n contiguous blocks of the scans"),
           real_option("seed-min-fg", "P", "NMS seeds only from point tokens with foreground probability >= P", 0, 1,
-                      false, true)};
+                      false, true),
+          choice_option("seed-objectness", "NMS seeds only from point tokens over object-like clusters (on|off)",
+                        {"on", "off"})};
 }
 
 }  // namespace
@@ -66,7 +68,9 @@ int cmd_eval(int argc, char** argv) {
          "--shard i/n (0-based) evaluates the i-th contiguous block of the scans; `merge-reports`\n"
          "combines the n shard reports into the unsharded tables.\n"
          "--seed-min-fg P overrides the checkpoint's foreground seed gate (docs/model.md): NMS seeds\n"
-         "only from point tokens with a foreground probability >= P; 0 = the paper's seeds.\n",
+         "only from point tokens with a foreground probability >= P; 0 = the paper's seeds.\n"
+         "--seed-objectness on|off overrides the checkpoint's objectness seed gate (docs/model.md):\n"
+         "NMS seeds only from point tokens over a compact cluster no taller than a truck.\n",
          eval_options());
   if (a.answered_help()) return 0;
   const std::string split = a.get("split", "val");
@@ -85,6 +89,7 @@ int cmd_eval(int argc, char** argv) {
   check_split_has_records(records, split, qa_path);
   auto session = model::InferenceSession::load(ckpt);
   if (a.has("seed-min-fg")) session.set_seed_min_fg(static_cast<float>(a.get_double("seed-min-fg", 0)));
+  if (a.has("seed-objectness")) session.set_seed_objectness(a.get("seed-objectness", "off") == "on");
   const model::LoadOptions lo = dataset_options(a);
   auto ds = model::load_dataset(lo);
   std::vector<std::string> inputs = model::dataset_inputs(ds);

@@ -11,5 +11,6 @@ target_sources(sl_model PRIVATE
   report_merge.cpp
   trace_checks.cpp
   ground.cpp
+  objectness.cpp
   realism.cpp
   object_shares.cpp)

@@ -69,6 +69,10 @@ struct NetConfig {
   // Foreground seed gate [ours]: NMS seeds only from tokens whose foreground probability (the
   // segmentation head's) is at least this; 0 = the paper's seeds from every token.
   float seed_min_fg = 0.0f;
+  // Objectness seed gate [ours]: NMS seeds only from tokens over an object-like BEV cluster
+  // of the scan (model/analysis/objectness.h: compact, and no taller than a truck), so that
+  // walls, fences, hedges and canopies cannot become proposals; false = the paper's seeds.
+  bool seed_objectness = false;
   // prl_keype_offset only: p^ += offset_bound * tanh(MLP([h_loc, f_j*, phi(p^)])), so each
   // component of the offset lies within [-offset_bound, offset_bound] metres.
   float offset_bound = 3.0f;

@@ -105,7 +105,9 @@ PointTokens PointEncoderImpl::select_tokens(const EncoderOutput& out, const Enco
   if (V <= cfg.max_tokens) {
     keep = torch::arange(V, torch::kLong);
   } else {
-    keep = std::get<1>(torch::topk(log_fg, cfg.max_tokens));  // (P)
+    auto score = log_fg;
+    if (in.object_like.defined() && getenv("SL_TOKOBJ")) score = log_fg + in.object_like.to(log_fg.dtype()) * 1000.0;
+    keep = std::get<1>(torch::topk(score, cfg.max_tokens));  // (P)
   }
   // Serialized (z-order) order of the kept tokens, so the LM prefix follows the curve.
   auto rank = in.final_serial_rank.index_select(0, keep);
@@ -115,19 +117,39 @@ PointTokens PointEncoderImpl::select_tokens(const EncoderOutput& out, const Enco
   t.c = out.xyz.index_select(0, keep).slice(1, 0, 2);  // (P,2)
   t.F = out.F.index_select(0, keep);                   // (P,C)
   t.p_fg = log_fg.index_select(0, keep).exp();         // (P)
+  if (in.object_like.defined()) t.object_like = in.object_like.index_select(0, keep);
   return t;
+}
+
+// The final voxel of each kept point.
+std::vector<int64_t> final_voxel_of_points(const VoxelHierarchy& h) {
+  std::vector<int64_t> out(h.kept_points.size());
+  const auto& p2v = h.levels[0].from_prev;
+  for (size_t k = 0; k < h.kept_points.size(); ++k) {
+    int64_t v = p2v[k];
+    for (size_t s = 1; s < h.levels.size(); ++s) v = h.levels[s].from_prev[v];
+    out[k] = v;
+  }
+  return out;
+}
+
+torch::Tensor final_voxel_flags(const VoxelHierarchy& h, const std::vector<char>& flags) {
+  auto out = torch::zeros({h.levels.back().size()}, torch::kBool);
+  auto o = out.accessor<bool, 1>();
+  const auto v = final_voxel_of_points(h);
+  for (size_t k = 0; k < h.kept_points.size(); ++k)
+    if (flags.at(static_cast<size_t>(h.kept_points[k]))) o[v[k]] = true;
+  return out;
 }
 
 torch::Tensor final_voxel_labels(const VoxelHierarchy& h, const std::vector<unsigned char>& labels, int num_classes) {
   const int64_t VL = h.levels.back().size();
   std::vector<int32_t> hist(static_cast<size_t>(VL) * num_classes, 0);
-  const auto& p2v = h.levels[0].from_prev;
+  const auto voxel = final_voxel_of_points(h);
   for (size_t k = 0; k < h.kept_points.size(); ++k) {
     int lab = labels.at(static_cast<size_t>(h.kept_points[k]));
     if (lab >= num_classes) continue;
-    int64_t v = p2v[k];
-    for (size_t s = 1; s < h.levels.size(); ++s) v = h.levels[s].from_prev[v];
-    ++hist[v * num_classes + lab];
+    ++hist[voxel[k] * num_classes + lab];
   }
   std::vector<int64_t> out(VL, -100);
   for (int64_t v = 0; v < VL; ++v) {

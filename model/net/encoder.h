@@ -21,6 +21,9 @@ struct EncoderInput {
   std::vector<torch::Tensor> neighbours;   // level s: (V_s,27)
   std::vector<std::vector<torch::Tensor>> orders;  // level s: 4 x (V_s)
   torch::Tensor final_serial_rank;         // (V_L) rank of each final voxel in z-order
+  torch::Tensor object_like;               // (V_L) bool: a point of the voxel lies over an
+                                           // object-like cluster (NetConfig::seed_objectness);
+                                           // undefined without that gate
 };
 EncoderInput to_encoder_input(const VoxelHierarchy& h);
 
@@ -31,6 +34,8 @@ struct PointTokens {
   torch::Tensor index;    // (P) index into the final voxel level
   torch::Tensor p_fg;     // (P) foreground probability of the segmentation head (the 8 classes'
                           //     lidarseg categories); undefined for tokens made by hand
+  torch::Tensor object_like;  // (P) bool, EncoderInput::object_like of each token; undefined
+                              //     without the objectness gate
 };
 
 struct EncoderOutput {
@@ -59,6 +64,10 @@ TORCH_MODULE(PointEncoder);
 
 // nuScenes lidarseg indices of the categories that map to the 8 QA classes.
 const std::vector<int64_t>& foreground_lidarseg_classes();
+
+// Per final voxel: whether any of its kept points has flags[i] set (flags: one per point of
+// the scene) -> (V_L) bool.
+torch::Tensor final_voxel_flags(const VoxelHierarchy& h, const std::vector<char>& flags);
 
 // Majority per-point label of each final voxel: labels (N_all points of the scene) ->
 // (V_L) int64, -100 (ignored) where no kept point carries a label < num_classes.

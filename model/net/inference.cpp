@@ -86,6 +86,13 @@ void InferenceSession::set_seed_min_fg(float p) {
   impl_->has_scene = false;  // the proposals of the encoded scan were made with the old gate
 }
 
+void InferenceSession::set_seed_objectness(bool on) {
+  impl_->cfg.seed_objectness = on;
+  impl_->model->cfg.seed_objectness = on;
+  if (impl_->model->prl) impl_->model->prl->cfg.seed_objectness = on;
+  impl_->has_scene = false;
+}
+
 bool InferenceSession::has_scene() const { return impl_->has_scene; }
 const std::string& InferenceSession::encoded_sample_token() const { return impl_->sample_token; }
 
@@ -100,7 +107,7 @@ Trace InferenceSession::answer(const std::string& question, const std::string& q
   tr.variant = variant_name(m.cfg.variant);
   tr.encoder_ms = m.encoder_ms;
   tr.sample_token = m.sample_token;
-  if (variant_uses_prl(m.cfg.variant)) tr.prl = PrlParams{m.cfg.r_agg, m.cfg.r_nms, m.cfg.M, m.cfg.seed_min_fg};
+  if (variant_uses_prl(m.cfg.variant)) tr.prl = PrlParams{m.cfg.r_agg, m.cfg.r_nms, m.cfg.M, m.cfg.seed_min_fg, m.cfg.seed_objectness};
   const auto t_lm = std::chrono::steady_clock::now();
   // Greedy decoding. Every <loc> is read out by PRL from its hidden state; the hop variants
   // feed each readout's proposal back into the next input and ground the reference (and the

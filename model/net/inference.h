@@ -43,6 +43,9 @@ class InferenceSession {
   // seeds), e.g. to measure the gate on a model trained without it. Throws std::invalid_argument
   // outside [0, 1); the next encode() recomputes the proposals.
   void set_seed_min_fg(float p);
+  // Overrides the checkpoint's objectness seed gate (NetConfig::seed_objectness); the next
+  // encode() recomputes the tokens' clusters and the proposals.
+  void set_seed_objectness(bool on);
 
   const NetConfig& config() const;
   const Tokenizer& tokenizer() const;

@@ -43,11 +43,18 @@ Proposals aggregate_proposals(const torch::Tensor& a, const torch::Tensor& F, co
   return pr;
 }
 
-torch::Tensor seed_candidates(const torch::Tensor& p_fg, double min_fg) {
-  if (min_fg <= 0 || !p_fg.defined() || p_fg.numel() == 0) return {};
-  auto gate = p_fg.detach() >= min_fg;
-  if (!gate.any().item<bool>()) return {};
-  return gate;
+torch::Tensor seed_candidates(const torch::Tensor& p_fg, double min_fg, const torch::Tensor& object_like) {
+  torch::Tensor fg, obj;
+  if (min_fg > 0 && p_fg.defined() && p_fg.numel() > 0) fg = p_fg.detach() >= min_fg;
+  if (object_like.defined() && object_like.numel() > 0) obj = object_like.to(torch::kBool);
+  auto any = [](const torch::Tensor& g) { return g.defined() && g.any().item<bool>(); };
+  if (fg.defined() && obj.defined()) {
+    auto both = fg.logical_and(obj);
+    if (any(both)) return both;
+  }
+  if (any(obj)) return obj;
+  if (any(fg)) return fg;
+  return {};
 }
 
 PrlOutput retrieve_and_refine(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& k_pt,
@@ -103,10 +110,11 @@ PrlHeadImpl::PrlHeadImpl(const NetConfig& c, int C) : cfg(c), key_pe(variant_use
   }
 }
 
-Proposals PrlHeadImpl::proposals(const torch::Tensor& F, const torch::Tensor& c, const torch::Tensor& p_fg) {
+Proposals PrlHeadImpl::proposals(const torch::Tensor& F, const torch::Tensor& c, const torch::Tensor& p_fg,
+                                 const torch::Tensor& object_like) {
   // a_i = g_prop(F_i) + eta * sg(||F_i||)
   auto a = g2->forward(torch::gelu(g1->forward(F))).squeeze(1) + cfg.eta * F.detach().norm(2, 1);  // (P)
-  return aggregate_proposals(a, F, c, cfg.M, cfg.r_nms, cfg.r_agg, seed_candidates(p_fg, cfg.seed_min_fg));
+  return aggregate_proposals(a, F, c, cfg.M, cfg.r_nms, cfg.r_agg, seed_candidates(p_fg, cfg.seed_min_fg, cfg.seed_objectness ? object_like : torch::Tensor()));
 }
 
 torch::Tensor PrlHeadImpl::keys(const torch::Tensor& f, const torch::Tensor& p) {

@@ -46,10 +46,12 @@ torch::Tensor nms_seeds(const torch::Tensor& a, const torch::Tensor& c, int M, d
 Proposals aggregate_proposals(const torch::Tensor& a, const torch::Tensor& F, const torch::Tensor& c, int M,
                               double r_nms, double r_agg, const torch::Tensor& candidate = {});
 
-// The foreground seed gate [ours]: the tokens whose foreground probability p_fg (P) is at
-// least `min_fg`; undefined (no gate) when min_fg <= 0, p_fg is undefined, or no token
-// passes (a scan the segmentation head calls all background keeps the paper's seeds).
-torch::Tensor seed_candidates(const torch::Tensor& p_fg, double min_fg);
+// The seed gates [ours]: the tokens whose foreground probability p_fg (P) is at least
+// `min_fg` (min_fg > 0 and p_fg defined), and that lie over an object-like cluster
+// (object_like (P) bool, when defined). Where both gates are on and no token passes both, the
+// objectness gate alone, then the foreground gate alone; undefined (no gate, the paper's seeds)
+// when no gate is on or no token passes any (a scan of nothing but background).
+torch::Tensor seed_candidates(const torch::Tensor& p_fg, double min_fg, const torch::Tensor& object_like = {});
 
 // q (Q,d), k (M',d), k_pt (P,d) = F_i W_k', c (P,2) -> PRL output.
 PrlOutput retrieve_and_refine(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& k_pt,
@@ -66,9 +68,11 @@ torch::Tensor contrastive_loss(const torch::Tensor& s, const torch::Tensor& posi
 struct PrlHeadImpl : torch::nn::Module {
   PrlHeadImpl(const NetConfig& cfg, int C);
 
-  // F (P,C), c (P,2), p_fg (P) the tokens' foreground probability (may be undefined) ->
-  // proposals; seeds only where p_fg >= cfg.seed_min_fg (seed_candidates).
-  Proposals proposals(const torch::Tensor& F, const torch::Tensor& c, const torch::Tensor& p_fg = {});
+  // F (P,C), c (P,2), p_fg (P) the tokens' foreground probability, object_like (P) bool (each
+  // may be undefined) -> proposals; seeds where seed_candidates lets them (cfg.seed_min_fg,
+  // and object_like when cfg.seed_objectness).
+  Proposals proposals(const torch::Tensor& F, const torch::Tensor& c, const torch::Tensor& p_fg = {},
+                      const torch::Tensor& object_like = {});
   // h_loc (Q,d_model) -> PRL output over `props` (with the offset for prl_keype_offset)
   PrlOutput forward(const torch::Tensor& h_loc, const Proposals& props, const torch::Tensor& F, const torch::Tensor& c);
   // f (M',C), p (M',2) -> k (M',d_attn) = f W_k (+ W_p phi(p) with Key PE)

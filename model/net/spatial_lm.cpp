@@ -2,18 +2,20 @@
 #include "model/net/spatial_lm.h"
 
 #include "model/analysis/ground.h"
+#include "model/analysis/objectness.h"
 
 namespace model::net {
 
 EncoderInput scan_to_input(const std::vector<LidarPoint>& points, const NetConfig& cfg, VoxelHierarchy* keep) {
   std::vector<float> ground;
-  if (cfg.height_above_ground) ground = ground_levels(points, /*reach=*/1);
+  if (cfg.height_above_ground || cfg.seed_objectness) ground = ground_levels(points, /*reach=*/1);
   auto h = build_voxel_hierarchy(points, cfg.grid_size, static_cast<int>(cfg.enc_channels.size()), cfg.range_xy,
                                  cfg.range_z_min, cfg.range_z_max, cfg.near_range,
                                  cfg.height_above_ground ? &ground : nullptr);
   if (h.kept_points.empty()) throw std::runtime_error("scan has no points inside the model's range (|x|,|y| <= " +
                                                       std::to_string(cfg.range_xy) + " m)");
   auto in = to_encoder_input(h);
+  if (cfg.seed_objectness) in.object_like = final_voxel_flags(h, object_like_points(points, ground));
   if (keep) *keep = std::move(h);
   return in;
 }
@@ -45,7 +47,7 @@ ScanState SpatialLmImpl::prepare(const PointTokens& tokens) {
   st.tokens = tokens;
   st.prefix = project(tokens.F, tokens.c);
   st.cache = lm->run_prefix(st.prefix);
-  if (variant_uses_prl(cfg.variant)) st.props = prl->proposals(tokens.F, tokens.c, tokens.p_fg);
+  if (variant_uses_prl(cfg.variant)) st.props = prl->proposals(tokens.F, tokens.c, tokens.p_fg, tokens.object_like);
   return st;
 }
 

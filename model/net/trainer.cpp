@@ -82,11 +82,18 @@ void check_resume(const TrainState& st, int64_t total, const std::string& digest
 // a trained model (--init), a pretrained encoder, or the initialisation.
 // An encoder trained on one input (grid, range, height feature) gives wrong tokens on another,
 // with every tensor shape the same: refuse it by name.
+std::string shown(float v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+std::string shown(bool v) { return v ? "true" : "false"; }
+
 void check_same_encoder_input(const NetConfig& enc, const NetConfig& cfg, const std::string& path) {
-  auto differ = [&](const char* field, double a, double b) {
+  auto differ = [&](const char* field, auto a, auto b) {
     if (a != b)
-      throw std::runtime_error(path + ": the encoder was trained with " + field + " = " + std::to_string(a) +
-                               ", the training config has " + std::to_string(b));
+      throw std::runtime_error(path + ": the encoder was trained with " + field + " = " + shown(a) +
+                               ", the training config has " + shown(b));
   };
   differ("grid_size", enc.grid_size, cfg.grid_size);
   differ("range_xy", enc.range_xy, cfg.range_xy);

@@ -61,6 +61,26 @@ TEST(Trace, SeedGateRoundTripsAndIsAbsentWhenOff) {
   std::string bad = line;
   bad.replace(bad.find("0.7"), 3, "1.5");
   EXPECT_THROW(model::trace_from_json_line(bad, "mem"), std::exception);
+  // The objectness gate likewise: written when on, false when absent, refused unless a bool.
+  t.prl->seed_objectness = true;
+  const std::string obj = model::trace_to_json_line(t);
+  EXPECT_NE(obj.find("\"seed_objectness\":true"), std::string::npos) << obj;
+  back = model::trace_from_json_line(obj, "mem");
+  ASSERT_TRUE(back.prl);
+  EXPECT_TRUE(back.prl->seed_objectness);
+  EXPECT_TRUE(back == t);
+  back.prl->seed_objectness = false;
+  EXPECT_FALSE(back == t);
+  t.prl->seed_objectness = false;
+  EXPECT_EQ(model::trace_to_json_line(t).find("seed_objectness"), std::string::npos);
+  std::string not_bool = obj;
+  not_bool.replace(not_bool.find("true"), 4, "1");
+  try {
+    model::trace_from_json_line(not_bool, "mem");
+    ADD_FAILURE() << "a number for seed_objectness was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("prl.seed_objectness"), std::string::npos) << e.what();
+  }
 }
 
 TEST(Trace, InconsistentRecordsAreRefused) {

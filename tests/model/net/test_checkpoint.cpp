@@ -130,6 +130,15 @@ TEST(Inference, EncodesOnceAnswersManyAndNamesUnknownWords) {
   const auto gated = session.answer("Where is the closest car to the ego vehicle?", "q3");
   ASSERT_TRUE(gated.prl);
   EXPECT_EQ(gated.prl->seed_min_fg, 0.5f);
+  EXPECT_FALSE(gated.prl->seed_objectness);
+  // The objectness gate likewise, and its seeds lie over object-like clusters only.
+  session.set_seed_objectness(true);
+  EXPECT_FALSE(session.has_scene());
+  session.encode(set.scenes[0]);
+  const auto obj = session.answer("Where is the closest car to the ego vehicle?", "q4");
+  ASSERT_TRUE(obj.prl);
+  EXPECT_TRUE(obj.prl->seed_objectness);
+  EXPECT_TRUE(session.config().seed_objectness);
   try {
     session.answer("Where is the nearest tram?");
     FAIL();

@@ -123,6 +123,42 @@ TEST(Prl, HeadGatesSeedsByItsConfig) {
   EXPECT_FALSE(torch::equal(ungated.seeds, gated.seeds));
 }
 
+TEST(Prl, ObjectnessGateCombinesWithTheForegroundGate) {
+  auto p_fg = torch::tensor({0.9, 0.1, 0.8, 0.2, 0.75, 0.3}, torch::kDouble);
+  auto obj = torch::tensor({true, true, false, false, true, false}, torch::kBool);
+  auto as_vec = [](const torch::Tensor& g) {
+    std::vector<int> v;
+    for (int64_t k = 0; k < g.size(0); ++k) v.push_back(g[k].item<bool>());
+    return v;
+  };
+  EXPECT_EQ(as_vec(seed_candidates(p_fg, 0.0, obj)), (std::vector<int>{1, 1, 0, 0, 1, 0})) << "objectness alone";
+  EXPECT_EQ(as_vec(seed_candidates(p_fg, 0.7, obj)), (std::vector<int>{1, 0, 0, 0, 1, 0})) << "both";
+  // No token passes both: the objectness gate alone, then the foreground gate alone.
+  EXPECT_EQ(as_vec(seed_candidates(p_fg, 0.85, torch::tensor({false, true, true, false, false, false}))),
+            (std::vector<int>{0, 1, 1, 0, 0, 0}));
+  EXPECT_EQ(as_vec(seed_candidates(p_fg, 0.7, torch::zeros({6}, torch::kBool))), (std::vector<int>{1, 0, 1, 0, 1, 0}));
+  EXPECT_FALSE(seed_candidates(p_fg, 0.0, torch::zeros({6}, torch::kBool)).defined()) << "nothing passes: no gate";
+  EXPECT_FALSE(seed_candidates(p_fg, 0.0, torch::Tensor()).defined());
+}
+
+TEST(Prl, HeadAppliesTheObjectnessGateOnlyWhenConfigured) {
+  model::NetConfig cfg;
+  cfg.variant = model::Variant::prl_keype;
+  cfg.M = 8;
+  torch::manual_seed(5);
+  PrlHead head(cfg, 16);
+  auto F = torch::randn({40, 16});
+  auto c = torch::rand({40, 2}) * 40;
+  auto obj = torch::rand({40}) < 0.3;
+  auto ungated = head->proposals(F, c, {}, obj);  // seed_objectness = false: obj is ignored
+  EXPECT_TRUE(torch::equal(ungated.seeds, head->proposals(F, c).seeds));
+  head->cfg.seed_objectness = true;
+  auto gated = head->proposals(F, c, {}, obj);
+  ASSERT_GT(gated.seeds.size(0), 0);
+  for (int64_t k = 0; k < gated.seeds.size(0); ++k)
+    EXPECT_TRUE(obj[gated.seeds[k].item<int64_t>()].item<bool>()) << "seed " << k;
+}
+
 TEST(Prl, RetrievalRefinementAndFallback) {
   auto e = example(torch::kDouble);
   auto pr = aggregate_proposals(e.a, e.F, e.c, 4, 2.0, 2.5);

@@ -170,3 +170,40 @@ TEST(Shapes, HeightAboveGroundMakesTheFeaturesIndependentOfTheRoadLevel) {
   EXPECT_NEAR(hz.point_feats[2], -3.8f / 4.0f, 1e-5);
   EXPECT_EQ(hz.levels[0].grid, hl.levels[0].grid);  // the grid is built on z either way
 }
+
+// seed_objectness: scan_to_input flags the final voxels over an object-like cluster, and the
+// tokens carry those flags to the PRL head; a wall's voxels stay unflagged.
+TEST(Shapes, ObjectnessFlagsReachTheTokens) {
+  std::vector<model::LidarPoint> pts;
+  for (int i = -40; i <= 40; ++i)
+    for (int j = -40; j <= 40; ++j) pts.push_back({0.5f * i, 0.5f * j, -1.8f, 10, 0});  // the road
+  auto block = [&](float x0, float x1, float y0, float y1) {
+    for (float x = x0; x <= x1; x += 0.1f)
+      for (float y = y0; y <= y1; y += 0.1f)
+        for (float h = 0.5f; h <= 1.5f; h += 0.25f) pts.push_back({x, y, -1.8f + h, 40, 5});
+  };
+  block(5.0f, 9.5f, 5.0f, 6.9f);        // a car
+  block(-18.0f, 18.0f, -12.0f, -11.8f);  // a 36 m wall
+  model::NetConfig cfg = model::tiny_config();
+  cfg.seed_objectness = true;
+  torch::manual_seed(1);
+  model::net::PointEncoder enc(cfg);
+  auto in = model::net::scan_to_input(pts, cfg);
+  ASSERT_TRUE(in.object_like.defined());
+  ASSERT_EQ(in.object_like.size(0), in.neighbours.back().size(0));
+  auto t = enc->select_tokens(enc->forward(in), in);
+  ASSERT_TRUE(t.object_like.defined());
+  int car = 0, wall = 0, flagged_elsewhere = 0;
+  for (int64_t k = 0; k < t.c.size(0); ++k) {
+    const float x = t.c[k][0].item<float>(), y = t.c[k][1].item<float>();
+    const bool f = t.object_like[k].item<bool>();
+    if (x > 5.5f && x < 9.0f && y > 5.3f && y < 6.6f) car += f;
+    else if (y > -12.2f && y < -11.6f) wall += f;
+    else flagged_elsewhere += f && (x < 4.0f || x > 10.5f || y < 4.0f || y > 8.0f);
+  }
+  EXPECT_GT(car, 0);
+  EXPECT_EQ(wall, 0);
+  EXPECT_EQ(flagged_elsewhere, 0);
+  cfg.seed_objectness = false;
+  EXPECT_FALSE(model::net::scan_to_input(pts, cfg).object_like.defined());
+}

@@ -19,6 +19,12 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// The whole text of a run's log.
+std::string log_text(const std::string& path) {
+  std::ifstream f(path);
+  return std::string((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+}
+
 // The "step G/T epoch E loss ... lr X" part of each progress line (no time stamp, rate, ETA).
 std::vector<std::string> progress_lines(const std::string& log_path) {
   std::ifstream f(log_path);
@@ -158,8 +164,7 @@ TEST_F(TrainResume, UnreadableScanSkipsItsKeyframe) {
   const auto sum = train(o);
   EXPECT_EQ(sum.steps, 2);
   EXPECT_EQ(sum.scans, 9) << "the other 9 scans train";
-  std::ifstream log(o.out + ".log");
-  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const std::string text = log_text(o.out + ".log");
   EXPECT_NE(text.find(path), std::string::npos) << text;
   EXPECT_NE(text.find("keyframe skipped (" + std::to_string(questions_of_damaged) + " training questions)"),
             std::string::npos) << text;
@@ -189,8 +194,7 @@ TEST_F(TrainResume, InitStartsANewVariantFromAnotherVariantsModel) {
   ASSERT_TRUE(by_name.count("prl.off2.weight"));
   EXPECT_EQ(by_name["prl.off2.weight"].abs().sum().item<float>(), 0.0f);
   EXPECT_EQ(got.tensors.size(), from.tensors.size() + 4);  // off1, off2: weight and bias
-  std::ifstream log(init.out + ".log");
-  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const std::string text = log_text(init.out + ".log");
   EXPECT_NE(text.find("new tensors: prl.off1.weight"), std::string::npos) << text;
 
   // The other way round, the offset model holds every tensor a prl_keype needs.
@@ -260,8 +264,7 @@ TEST_F(TrainResume, InitWithAnEncoderReplacesOnlyTheEncoder) {
   EXPECT_TRUE(some_encoder_tensor_differs);
   EXPECT_GT(replaced, 0);
   EXPECT_GT(kept, 0);
-  std::ifstream log(init.out + ".log");
-  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const std::string text = log_text(init.out + ".log");
   EXPECT_NE(text.find("replacing the initial model's"), std::string::npos) << text;
 }
 
@@ -280,7 +283,9 @@ TEST_F(TrainResume, RefusesAnEncoderTrainedOnAnotherHeightInput) {
     ADD_FAILURE() << "an initial model with another height input was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(base.out), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("height_above_ground"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("height_above_ground = " + std::string(cfg_.height_above_ground ? "false" : "true")),
+              std::string::npos)
+        << e.what();
   }
 }
 
@@ -296,8 +301,7 @@ TEST_F(TrainResume, StopWhileReadingTheScansSavesNothing) {
   EXPECT_EQ(sum.steps, 0);
   EXPECT_EQ(asked, 4);
   EXPECT_FALSE(fs::exists(o.out));
-  std::ifstream log(o.out + ".log");
-  const std::string text((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+  const std::string text = log_text(o.out + ".log");
   EXPECT_NE(text.find("stopped while reading the scans (3 of"), std::string::npos) << text;
 }
 
