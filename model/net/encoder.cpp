@@ -18,6 +18,18 @@ torch::Tensor scatter_mean(const torch::Tensor& x, const torch::Tensor& idx, int
   return sum / cnt.clamp_min(1).unsqueeze(1);
 }
 
+// The final voxel of each kept point.
+std::vector<int64_t> final_voxel_of_points(const VoxelHierarchy& h) {
+  std::vector<int64_t> out(h.kept_points.size());
+  const auto& p2v = h.levels[0].from_prev;
+  for (size_t k = 0; k < h.kept_points.size(); ++k) {
+    int64_t v = p2v[k];
+    for (size_t s = 1; s < h.levels.size(); ++s) v = h.levels[s].from_prev[v];
+    out[k] = v;
+  }
+  return out;
+}
+
 }  // namespace
 
 const std::vector<int64_t>& foreground_lidarseg_classes() {
@@ -105,9 +117,7 @@ PointTokens PointEncoderImpl::select_tokens(const EncoderOutput& out, const Enco
   if (V <= cfg.max_tokens) {
     keep = torch::arange(V, torch::kLong);
   } else {
-    auto score = log_fg;
-    if (in.object_like.defined() && getenv("SL_TOKOBJ")) score = log_fg + in.object_like.to(log_fg.dtype()) * 1000.0;
-    keep = std::get<1>(torch::topk(score, cfg.max_tokens));  // (P)
+    keep = std::get<1>(torch::topk(log_fg, cfg.max_tokens));  // (P)
   }
   // Serialized (z-order) order of the kept tokens, so the LM prefix follows the curve.
   auto rank = in.final_serial_rank.index_select(0, keep);
@@ -119,18 +129,6 @@ PointTokens PointEncoderImpl::select_tokens(const EncoderOutput& out, const Enco
   t.p_fg = log_fg.index_select(0, keep).exp();         // (P)
   if (in.object_like.defined()) t.object_like = in.object_like.index_select(0, keep);
   return t;
-}
-
-// The final voxel of each kept point.
-std::vector<int64_t> final_voxel_of_points(const VoxelHierarchy& h) {
-  std::vector<int64_t> out(h.kept_points.size());
-  const auto& p2v = h.levels[0].from_prev;
-  for (size_t k = 0; k < h.kept_points.size(); ++k) {
-    int64_t v = p2v[k];
-    for (size_t s = 1; s < h.levels.size(); ++s) v = h.levels[s].from_prev[v];
-    out[k] = v;
-  }
-  return out;
 }
 
 torch::Tensor final_voxel_flags(const VoxelHierarchy& h, const std::vector<char>& flags) {
