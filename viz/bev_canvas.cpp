@@ -58,6 +58,7 @@ Panel build_bev_canvas(const BevSources& in, const BevCanvasOptions& o) {
       }
     }
   }
+  if (L.objectness && in.scene) add_object_like_points(p, *in.scene, 0, st);
   if (L.boxes && in.scene) {
     // With a record the other boxes step back, as in the qa figure.
     add_class_boxes(p, *in.scene, qa ? 110 : 255, L.box_labels, false, st);

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <set>
 
+#include "model/analysis/ground.h"
+#include "model/analysis/objectness.h"
 #include "model/analysis/query_metrics.h"
 #include "model/record_index.h"
 
@@ -119,6 +121,19 @@ void add_context_points(Panel& p, const model::Scene& s, float size_px, const La
   for (const auto& q : s.points) L.xy.push_back({q.x, q.y});
   L.uniform_color = {150, 150, 150, 150};
   L.size_px = size_px > 0 ? size_px : std::max(1.2f, 1.6f * st.k);
+  p.points.push_back(std::move(L));
+}
+
+void add_object_like_points(Panel& p, const model::Scene& s, float size_px, const LayerStyle& st) {
+  if (s.points.empty()) return;
+  const std::vector<char> flags = model::object_like_points(s.points, model::ground_levels(s.points, /*reach=*/1));
+  PointLayer L;
+  L.name = "object-like";
+  for (size_t k = 0; k < s.points.size(); ++k)
+    if (flags[k]) L.xy.push_back({s.points[k].x, s.points[k].y});
+  L.uniform_color = kObjectLikeColor;
+  L.size_px = size_px > 0 ? size_px : std::max(2.0f, 2.8f * st.k);
+  if (st.legend) p.legend.push_back({"object-like (objectness gate)", kObjectLikeColor, LegendSwatch::point});
   p.points.push_back(std::move(L));
 }
 

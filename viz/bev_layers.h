@@ -52,6 +52,11 @@ void add_scan_points(Panel& p, const model::Scene& s, PointColoring c, const Col
                      const LayerStyle& st);
 // The scan in one light grey, as context under other layers (size_px 0: from k).
 void add_context_points(Panel& p, const model::Scene& s, float size_px, const LayerStyle& st);
+// The points the objectness seed gate calls object-like (model/analysis/objectness.h, with the
+// ground rule the network uses), in one colour over the scan, with a legend entry. What the gate
+// rejected (walls, curbs, canopies) stays in the scan's own colours beneath.
+constexpr Rgba kObjectLikeColor{255, 120, 0, 230};
+void add_object_like_points(Panel& p, const model::Scene& s, float size_px, const LayerStyle& st);
 // Every box in its class colour at `alpha`, the class name beside it when `labels`, and a legend
 // entry per class shown when `legend` (and st.legend).
 void add_class_boxes(Panel& p, const model::Scene& s, uint8_t alpha, bool labels, bool legend, const LayerStyle& st);

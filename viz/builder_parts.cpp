@@ -69,4 +69,9 @@ Figure single(Panel p, const FigureOptions& opt) {
   return f;
 }
 
+void add_scan_context(Panel& p, const model::Scene& scene, const FigureOptions& opt, const LayerStyle& st) {
+  if (opt.layers.points) add_context_points(p, scene, opt.point_size_px * 0.8f, st);
+  if (opt.layers.objectness) add_object_like_points(p, scene, opt.point_size_px, st);
+}
+
 }  // namespace viz::parts

@@ -25,4 +25,8 @@ View fit_view(const std::vector<Vec2>& pts, float pad, float min_half, const Fig
 
 Figure single(Panel p, const FigureOptions& opt);
 
+// The scan in grey as context (layers.points), and the object-like points over it
+// (layers.objectness): the background of the qa, scores, alpha, beta and composite panels.
+void add_scan_context(Panel& p, const model::Scene& scene, const FigureOptions& opt, const LayerStyle& st);
+
 }  // namespace viz::parts

@@ -121,6 +121,7 @@ Figure build_scene_figure(const model::Scene& scene, const model::QaRecord* qa, 
     const ScalarRange r = opt.point_range ? *opt.point_range : scan_range(scene.points, c);
     add_scan_points(p, scene, c, {opt.point_cmap, r.lo, r.hi}, opt.point_size_px, st);
   }
+  if (opt.layers.objectness) add_object_like_points(p, scene, opt.point_size_px, st);
   if (opt.layers.boxes) add_class_boxes(p, scene, 255, opt.layers.box_labels, true, st);
   if (opt.layers.ego) add_ego(p, st);
   return single(std::move(p), opt);
@@ -145,7 +146,7 @@ Figure build_qa_figure(const model::Scene& scene, const model::QaRecord* qa, con
   p.subtitle = answer_line(*qa, trace);
   const LayerStyle st = layer_style(opt);
   const FigureLayers& L = opt.layers;
-  if (L.points) add_context_points(p, scene, opt.point_size_px * 0.8f, st);
+  add_scan_context(p, scene, opt, st);
   if (L.boxes) {
     add_class_boxes(p, scene, 110, L.box_labels, false, st);
     if (st.legend) p.legend.push_back({"other boxes (class colour)", {120, 120, 120, 255}, LegendSwatch::box});

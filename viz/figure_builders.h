@@ -39,6 +39,8 @@ struct FigureLayers {
   bool proposals = true;     // seeds o_j, centres p_j by alpha_j, j*, r_NMS, p~
   bool n_ref = true;         // the r_agg circle around p_j* that holds N_ref
   bool hops = true;          // where each retrieval hop of a multi-hop model landed (trace hops)
+  bool objectness = false;   // the points the objectness seed gate calls object-like
+                             // (model/analysis/objectness.h), over the scan
   bool legend = true;
   bool colorbar = true;
   bool scale_bar = true;

@@ -39,7 +39,7 @@ Figure build_scores_figure(const model::Scene& scene, const model::QaRecord* qa,
   p.subtitle = "P = " + std::to_string(t.token_c.size()) + " tokens; a_i = g_prop(F_i) + eta ||F_i||" +
                fmt(", range %.3g to %.3g", r.lo, r.hi);
   const LayerStyle st = layer_style(opt);
-  if (opt.layers.points) add_context_points(p, scene, opt.point_size_px * 0.8f, st);
+  add_scan_context(p, scene, opt, st);
   if (opt.layers.boxes) {
     add_class_boxes(p, scene, 90, opt.layers.box_labels, false, st);
     add_target_box(p, scene, qa, st);
@@ -80,7 +80,7 @@ Figure build_alpha_figure(const model::Scene& scene, const model::QaRecord* qa, 
                "; seeds o_j joined to centres p_j; " + std::to_string(in_view) + " of them in view";
   const LayerStyle st = layer_style(opt);
   const FigureLayers& L = opt.layers;
-  if (L.points) add_context_points(p, scene, opt.point_size_px * 0.8f, st);
+  add_scan_context(p, scene, opt, st);
   if (L.boxes) {
     add_class_boxes(p, scene, 90, L.box_labels, false, st);
     add_target_box(p, scene, qa, st);
@@ -125,7 +125,7 @@ Figure build_beta_figure(const model::Scene& scene, const model::QaRecord* qa, c
   p.subtitle = sub;
   const LayerStyle st = layer_style(opt);
   const FigureLayers& L = opt.layers;
-  if (L.points) add_context_points(p, scene, opt.point_size_px * 0.8f, st);
+  add_scan_context(p, scene, opt, st);
   const ColorScale scale{opt.score_cmap, r.lo, r.hi};
   add_beta_tokens(p, t, scale, opt.mask_top_k, st);
   if (L.n_ref) add_n_ref_circle(p, t);

@@ -138,7 +138,7 @@ Recipe parse_recipe(const std::string& text, const std::string& where) {
     const json& l = j["layers"];
     if (!l.is_object()) bad(where, "layers", "expected an object of true/false");
     known_keys(l, {"points", "boxes", "box_labels", "range_rings", "ego", "relations", "prediction", "hit_rings",
-                   "proposals", "n_ref", "hops", "legend", "colorbar", "scale_bar", "axes"},
+                   "proposals", "n_ref", "hops", "objectness", "legend", "colorbar", "scale_bar", "axes"},
                where, "layers.");
     FigureLayers& L = o.layers;
     auto set = [&](const char* k, bool& v) {
@@ -155,6 +155,7 @@ Recipe parse_recipe(const std::string& text, const std::string& where) {
     set("proposals", L.proposals);
     set("n_ref", L.n_ref);
     set("hops", L.hops);
+    set("objectness", L.objectness);
     set("legend", L.legend);
     set("colorbar", L.colorbar);
     set("scale_bar", L.scale_bar);

@@ -68,6 +68,7 @@ std::vector<OptionDef> render_options() {
           opt::out.with_help("the figure file: .png, .svg or .pdf (single), or the output folder (batch)", "PATH"),
           int_option("size", "N", "width = height in pixels (default 1024; overrides the recipe)", 64, 8192),
           choice_option("coloring", "point colours", {"height", "intensity"}),
+          switch_option("objectness", "draw the points the objectness seed gate calls object-like over the scan"),
           real_option("extent", "M", "half-width of the view in metres (0 = the default)", 0, 500),
           text_option("title", "TEXT", "figure title (a template, as in a recipe)"),
           path_option("ids", "FILE", "batch: one QA id per line (sample tokens when there is no --qa)"),
@@ -123,6 +124,7 @@ viz::Recipe recipe_from(const Args& args) {
   if (args.has("size")) opt.width = opt.height = int(args.get_int("size", 1024));
   if (args.has("coloring"))
     opt.coloring = args.required("coloring") == "height" ? viz::PointColoring::height : viz::PointColoring::intensity;
+  if (args.has("objectness")) opt.layers.objectness = true;
   if (args.has("extent")) opt.extent_m = float(args.get_double("extent", 0));
   if (args.has("title")) recipe.title_template = args.required("title");
   return recipe;

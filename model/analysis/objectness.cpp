@@ -80,6 +80,7 @@ BevClusters bev_clusters(const std::vector<LidarPoint>& points, const std::vecto
     const LidarPoint& p = points[n];
     const float h = p.z - ground[n];
     if (!(std::fabs(p.x) <= kReach && std::fabs(p.y) <= kReach && h >= rule.slice_lo)) continue;
+    if (double(p.x) * p.x + double(p.y) * p.y < double(rule.min_range) * rule.min_range) continue;
     const int32_t i = static_cast<int32_t>(std::floor(p.x / rule.cell)), j = static_cast<int32_t>(std::floor(p.y / rule.cell));
     auto [it, fresh] = index.try_emplace(key(i, j), cells.size());
     if (fresh) cells.push_back(Cell{i, j});

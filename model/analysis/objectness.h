@@ -22,6 +22,8 @@ namespace model {
 // of annotated boxes against the share of clusters on them; docs/model.md), never on a real one.
 struct ObjectnessRule {
   float cell = 0.2f;          // m, BEV cell of the clustering (8-connected)
+  float min_range = 1.6f;     // m from the sensor (BEV): nearer points are the ego's own roof
+                              // and the no-return placeholders (NetConfig::near_range)
   float slice_lo = 0.4f;      // m above the ground: the slice that is clustered (above the
                               // ground's own relief within a 12 m neighbourhood)
   float slice_hi = 2.0f;

@@ -26,7 +26,7 @@ void add_block(std::vector<LidarPoint>& pts, float x0, float x1, float y0, float
 
 struct Street {
   std::vector<LidarPoint> pts;
-  size_t car = 0, pedestrian = 0, cone = 0, wall = 0, facade = 0, curb = 0, trunk = 0, sheltered = 0, canopy = 0;
+  size_t roof = 0, car = 0, pedestrian = 0, cone = 0, wall = 0, facade = 0, curb = 0, trunk = 0, sheltered = 0, canopy = 0;
 };
 
 // Each element starts at the index recorded for it.
@@ -34,6 +34,8 @@ Street street() {
   Street s;
   for (int i = -30; i <= 30; ++i)  // the road, every 0.5 m
     for (int j = -30; j <= 30; ++j) s.pts.push_back({0.5f * i, 0.5f * j, kGround, 5.0f, 0.0f});
+  s.roof = s.pts.size();  // the ego's own roof, within 1.6 m of the sensor
+  add_block(s.pts, -0.8f, 0.8f, -0.8f, 0.8f, 1.5f, 1.7f);
   s.car = s.pts.size();
   add_block(s.pts, 5.0f, 9.5f, 5.0f, 6.9f, 0.45f, 1.45f);   // 4.5 x 1.9 m, 1.45 m tall
   s.pedestrian = s.pts.size();
@@ -72,7 +74,8 @@ TEST(Objectness, KeepsObjectsAndRejectsWallsFacadesCurbsAndTrees) {
   const auto ground = model::ground_levels(s.pts, 1);
   const auto f = model::object_like_points(s.pts, ground);
   ASSERT_EQ(f.size(), s.pts.size());
-  EXPECT_TRUE(none_set(f, 0, s.car)) << "the road is no object";
+  EXPECT_TRUE(none_set(f, 0, s.roof)) << "the road is no object";
+  EXPECT_TRUE(none_set(f, s.roof, s.car)) << "the ego's roof is not an object of the street";
   EXPECT_TRUE(all_set(f, s.car, s.pedestrian)) << "car";
   EXPECT_TRUE(all_set(f, s.pedestrian, s.cone)) << "pedestrian";
   EXPECT_TRUE(all_set(f, s.cone, s.wall)) << "cone";
@@ -111,15 +114,15 @@ TEST(Objectness, ClustersMeasureTheirExtentAlongTheirOwnAxis) {
   for (float u = -2.25f; u <= 2.25f; u += 0.05f)
     for (float v = -0.9f; v <= 0.9f; v += 0.1f)
       for (float h = 0.5f; h <= 1.5f; h += 0.25f)
-        pts.push_back({0.7071f * (u - v), 0.7071f * (u + v), kGround + h, 20.0f, 10.0f});
+        pts.push_back({6.0f + 0.7071f * (u - v), 6.0f + 0.7071f * (u + v), kGround + h, 20.0f, 10.0f});
   const auto bc = model::bev_clusters(pts, model::ground_levels(pts, 1));
   ASSERT_EQ(bc.clusters.size(), 1u);
   const auto& c = bc.clusters[0];
   EXPECT_NEAR(c.length, 4.5, 0.6);
   EXPECT_NEAR(c.width, 1.8, 0.6);
   EXPECT_NEAR(c.top, 1.5, 0.01);
-  EXPECT_NEAR(c.x, 0.0, 0.1);
-  EXPECT_NEAR(c.y, 0.0, 0.1);
+  EXPECT_NEAR(c.x, 6.0, 0.1);
+  EXPECT_NEAR(c.y, 6.0, 0.1);
   EXPECT_TRUE(c.object_like);
   EXPECT_EQ(bc.of_point.front(), -1);  // the road belongs to no cluster
   EXPECT_EQ(bc.of_point.back(), 0);
