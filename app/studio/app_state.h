@@ -44,6 +44,7 @@ struct Layers {
   bool error_rings = true;// the hit radii around the true centre
   bool range_rings = true;// every 20 m around the ego (no key)
   bool hops = true;       // where each retrieval hop landed, for a model that writes hops (no key)
+  bool objectness = false;// the points the objectness seed gate calls object-like (no key)
   viz::PointColoring colour = viz::PointColoring::height;
   bool shared_scale = false;  // one colour range for every sample (else per sample)
 };

@@ -18,6 +18,7 @@ viz::BevCanvasOptions bev_canvas_options(const BevInputs& in, const Layers& l) {
   o.layers.hit_rings = l.error_rings;
   o.layers.range_rings = l.range_rings;
   o.layers.hops = l.hops;
+  o.layers.objectness = l.objectness;
   o.layers.legend = false;
   o.layers.colorbar = false;
   o.layers.axes = false;
@@ -52,6 +53,7 @@ uint64_t bev_panel_key(const BevInputs& in, const Layers& l) {
   mix(static_cast<uint64_t>(l.points) | l.boxes << 1 | l.proposals << 2 | l.n_ref << 3 | l.arrows << 4 |
       l.pred_truth << 5 | l.error_rings << 6 | l.range_rings << 7 | static_cast<uint64_t>(l.colour) << 8);
   mix(l.hops);
+  mix(l.objectness);
   auto f = [](float x) { return static_cast<uint64_t>(std::llround(x * 1000.0)); };
   mix(f(in.point_range.lo));
   mix(f(in.point_range.hi));

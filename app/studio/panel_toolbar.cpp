@@ -107,6 +107,11 @@ void draw_toolbar(AppState& s, const ScreenRect& r) {
   s.ui_map.note_last_item("layer_hops", "hops");
   s.ui_map.tooltip_for_last_item("Where each hop's <loc> readout landed (the reference, then the intermediate) in the "
                                  "hop variants.");
+  ImGui::SameLine();
+  ImGui::Checkbox("objectness", &s.layers.objectness);
+  s.ui_map.note_last_item("layer_objectness", "objectness");
+  s.ui_map.tooltip_for_last_item("The points the objectness seed gate calls object-like (orange): compact clusters "
+                                 "0.6-4.5 m tall. A model with the gate seeds its proposals only there.");
   ImGui::SameLine(0, 16);
   ImGui::TextUnformatted("8 colour");
   ImGui::SameLine();

@@ -44,6 +44,7 @@ void init_state(AppState& s, const StudioArgs& args) {
     auto named = [&](const char* key) { return ("," + args.layers + ",").find("," + std::string(key) + ",") != std::string::npos; };
     for (int i = 0; i < kNumLayerToggles; ++i) layer_flag(s.layers, i) = named(kLayerKeys[i]);
     s.layers.hops = named(kHopsLayerKey);
+    s.layers.objectness = named(kObjectnessLayerKey);
   }
   s.recent_path = recent_files_path();
   std::string warning;

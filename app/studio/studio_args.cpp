@@ -22,7 +22,7 @@ constexpr const char* kUsage =
 std::string layer_key_list() {
   std::string s;
   for (const char* k : kLayerKeys) s += std::string(k) + ", ";
-  return s + kHopsLayerKey;
+  return s + kHopsLayerKey + ", " + kObjectnessLayerKey;
 }
 
 // The studio's flags: the dataset, QA, checkpoint and traces ones are the CLI's (app::opt).
@@ -48,7 +48,7 @@ std::vector<OptionDef> studio_options() {
       int_option("bench-sweeps", "K", "aggregate K copies of the scan for the benchmark (default 1)", 1, 50),
       int_option("frames", "N", "quit after N frames (scripted runs; 0 = run until closed)", 0, 1e9),
       path_option("ui-map", "FILE", "write the rectangles of the main widgets as JSON (scripted GUI tests)"),
-      text_option("layers", "L1,L2,...", "canvas layers shown at start: " + layer_key_list() + ", or none (default: all)"),
+      text_option("layers", "L1,L2,...", "canvas layers shown at start: " + layer_key_list() + ", or none (default: all but objectness)"),
       switch_option("live", "run the checkpoint(s) on the selected record at start-up (as the Live panel's "
                             "button does) and print the answer"),
       text_option("ask", "Q", "ask the checkpoint(s) the question Q about the shown scan at start-up"),
@@ -132,7 +132,7 @@ StudioArgs parse_studio_args(int argc, char** argv) {
     while (a <= s.layers.size()) {
       const size_t b = std::min(s.layers.find(',', a), s.layers.size());
       const std::string key = s.layers.substr(a, b - a);
-      bool known = key == "none" || key == kHopsLayerKey;
+      bool known = key == "none" || key == kHopsLayerKey || key == kObjectnessLayerKey;
       for (const char* k : kLayerKeys) known = known || key == k;
       if (!known)
         throw UsageError("--layers: unknown layer '" + key + "' (" + layer_key_list() + ", none)");

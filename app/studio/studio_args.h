@@ -21,6 +21,7 @@ Layout layout_from_name(const std::string& name);
 constexpr const char* kLayerKeys[7] = {"points", "boxes", "proposals", "n_ref", "arrows", "pred_truth", "rings"};
 // The layers --layers also names that have no number key.
 constexpr const char* kHopsLayerKey = "hops";
+constexpr const char* kObjectnessLayerKey = "objectness";
 
 struct StudioArgs {
   std::string dataroot, version, qa;
@@ -36,7 +37,8 @@ struct StudioArgs {
   int bench_sweeps = 1;  // aggregated sweeps for the benchmark (copies of the scan)
   int frames = 0;        // > 0: quit after this many frames (tests)
   std::string ui_map;    // non-empty: write widget rectangles here (scripted GUI tests)
-  std::string layers;     // "" = every layer on; else the comma-separated kLayerKeys shown ("none": none)
+  std::string layers;     // "" = the default layers (all but objectness); else the comma-separated
+                          // kLayerKeys shown ("none": none)
   bool live = false;      // run checkpoint A (and B) on the selected record at start-up
   std::string ask;        // non-empty: ask checkpoint A (and B) this question at start-up
   std::string redraw = "auto";  // auto | full | offscreen | preserved (see ui_composer.h)

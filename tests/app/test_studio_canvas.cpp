@@ -138,6 +138,33 @@ TEST(BevPanel, HopsToggleDrawsWhereEachHopLanded) {
     }
 }
 
+// The objectness toggle (off at start, no number key) reaches the canvas as its own point
+// layer, and the panel is rebuilt when it changes; --layers names it.
+TEST(BevPanel, ObjectnessToggleAddsTheObjectLikePoints) {
+  const model::Scene sc = scene_with_boxes();
+  BevInputs in;
+  in.scene = &sc;
+  auto has_layer = [](const viz::Panel& p) {
+    for (const auto& l : p.points)
+      if (l.name == "object-like") return true;
+    return false;
+  };
+  Layers off;
+  EXPECT_FALSE(off.objectness);
+  EXPECT_FALSE(has_layer(build_bev_panel(in, off)));
+  Layers on;
+  on.objectness = true;
+  EXPECT_TRUE(has_layer(build_bev_panel(in, on)));
+  EXPECT_NE(bev_panel_key(in, on), bev_panel_key(in, off));
+  StudioArgs a;
+  a.layers = "points,objectness";
+  AppState s;
+  init_state(s, a);
+  EXPECT_TRUE(s.layers.objectness);
+  EXPECT_TRUE(s.layers.points);
+  EXPECT_FALSE(s.layers.boxes);
+}
+
 TEST(BevPanel, RoleBoxesFallBackToTheBoxAtTheObjectsCentre) {
   // KITTI ids and hand-built records carry no annotation token: the box at the centre is used.
   const model::Scene sc = scene_with_boxes();

@@ -15,6 +15,9 @@
 #include "viz/gl_renderer.h"
 #include "viz/headless.h"
 #include "viz/recipe.h"
+#include "model/analysis/ground.h"
+#include "model/analysis/objectness.h"
+#include "viz/bev_layers.h"
 
 namespace {
 
@@ -148,6 +151,47 @@ TEST(Builders, HopsAreMarkedInRoleColoursAndJoinedToTheAnswer) {
   opt.layers.hops = false;
   EXPECT_EQ(count(viz::build_qa_figure(fx.scene, &fx.qa, &t, opt).panels.at(0), "hop 1", nullptr), 0);
   EXPECT_EQ(count(viz::build_qa_figure(fx.scene, &fx.qa, &fx.trace, viz::FigureOptions{}).panels.at(0), "hop 1", nullptr), 0);
+}
+
+// The objectness layer: exactly the points model::object_like_points flags, in one colour with a
+// legend entry, in the scene and trace kinds and on the canvas; absent unless asked for.
+TEST(Builders, ObjectnessLayerDrawsWhatTheGateCallsObjectLike) {
+  const auto fx = viz_test::make_fixture();
+  const auto flags = model::object_like_points(fx.scene.points, model::ground_levels(fx.scene.points, 1));
+  std::vector<viz::Vec2> want;
+  for (size_t k = 0; k < flags.size(); ++k)
+    if (flags[k]) want.push_back({fx.scene.points[k].x, fx.scene.points[k].y});
+  ASSERT_FALSE(want.empty()) << "the fixture has objects on a ground";
+  ASSERT_LT(want.size(), fx.scene.points.size()) << "and ground that is no object";
+  auto layer = [](const viz::Panel& p) -> const viz::PointLayer* {
+    for (const auto& l : p.points)
+      if (l.name == "object-like") return &l;
+    return nullptr;
+  };
+  auto legend = [](const viz::Panel& p) {
+    for (const auto& e : p.legend)
+      if (e.label == "object-like (objectness gate)") return true;
+    return false;
+  };
+  viz::FigureOptions opt;
+  EXPECT_EQ(layer(viz::build_scene_figure(fx.scene, nullptr, nullptr, opt).panels.at(0)), nullptr) << "off by default";
+  opt.layers.objectness = true;
+  for (const viz::Panel& p : std::vector<viz::Panel>{viz::build_scene_figure(fx.scene, nullptr, nullptr, opt).panels.at(0),
+                              viz::build_alpha_figure(fx.scene, &fx.qa, &fx.trace, opt).panels.at(0),
+                              viz::build_qa_figure(fx.scene, &fx.qa, &fx.trace, opt).panels.at(0)}) {
+    const viz::PointLayer* l = layer(p);
+    ASSERT_NE(l, nullptr) << p.title;
+    EXPECT_EQ(l->xy, want) << p.title;
+    EXPECT_EQ(l->uniform_color.r, viz::kObjectLikeColor.r);
+    EXPECT_EQ(l->uniform_color.g, viz::kObjectLikeColor.g);
+    EXPECT_TRUE(legend(p)) << p.title;
+  }
+  viz::BevCanvasOptions co;
+  EXPECT_EQ(layer(viz::build_bev_canvas({&fx.scene, &fx.qa, &fx.trace}, co)), nullptr);
+  co.layers.objectness = true;
+  const viz::PointLayer* l = layer(viz::build_bev_canvas({&fx.scene, &fx.qa, &fx.trace}, co));
+  ASSERT_NE(l, nullptr);
+  EXPECT_EQ(l->xy, want);
 }
 
 TEST(Builders, ScoresTopKMasksTheRest) {
