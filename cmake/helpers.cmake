@@ -10,6 +10,7 @@ function(sl_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_include_directories(${T_NAME} PRIVATE ${PROJECT_SOURCE_DIR}/tests)  # test_support/
   target_compile_definitions(${T_NAME} PRIVATE SL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   sl_warnings(${T_NAME})
   # A cache folder in the build tree: tests never read or write the user's (model/user_cache.h).

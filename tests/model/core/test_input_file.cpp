@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "model/dataset.h"
+#include "test_support/temp_dir.h"
 
 namespace fs = std::filesystem;
 
@@ -18,14 +19,8 @@ namespace {
 
 class ReadFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sl_input_file_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string at(const std::string& name) const { return (dir_ / name).string(); }
-  fs::path dir_;
+  std::string at(const std::string& name) const { return dir_.at(name); }
+  test_support::TempDir dir_{"input_file"};
 };
 
 std::string bytes(size_t n) {

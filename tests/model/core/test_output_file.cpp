@@ -11,19 +11,15 @@
 #include <fstream>
 #include <sstream>
 
+#include "test_support/temp_dir.h"
+
 namespace fs = std::filesystem;
 
 namespace {
 
 class OutputFileTest : public ::testing::Test {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sl_output_file_" + std::to_string(::getpid()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string at(const std::string& name) const { return (dir_ / name).string(); }
+  std::string at(const std::string& name) const { return dir_.at(name); }
   void put(const std::string& name, const std::string& text) const { std::ofstream(at(name)) << text; }
   std::string get(const std::string& name) const {
     std::ifstream in(at(name));
@@ -34,7 +30,7 @@ class OutputFileTest : public ::testing::Test {
   // Names in the folder other than `keep`: what a failed write left behind.
   std::vector<std::string> others(const std::vector<std::string>& keep) const {
     std::vector<std::string> left;
-    for (const auto& e : fs::directory_iterator(dir_)) {
+    for (const auto& e : fs::directory_iterator(dir_.path())) {
       const std::string n = e.path().filename().string();
       if (std::find(keep.begin(), keep.end(), n) == keep.end()) left.push_back(n);
     }
@@ -48,7 +44,7 @@ class OutputFileTest : public ::testing::Test {
     }
     return "";
   }
-  fs::path dir_;
+  test_support::TempDir dir_{"output_file"};
 };
 
 TEST_F(OutputFileTest, WritesAndReplacesARegularFileLeavingNoTempFile) {
@@ -186,7 +182,7 @@ TEST_F(OutputFileTest, TwoOutputsOfOneCommandMustDiffer) {
   put("x.json", "");
   fs::create_symlink(at("x.json"), at("y.json"));
   EXPECT_THROW(model::check_outputs({at("x.json"), at("y.json")}, {}), model::OutputError);
-  EXPECT_THROW(model::check_outputs({at("new.md"), (dir_ / "." / "new.md").string()}, {}), model::OutputError);
+  EXPECT_THROW(model::check_outputs({at("new.md"), (dir_.path() / "." / "new.md").string()}, {}), model::OutputError);
   EXPECT_NO_THROW(model::check_outputs({at("x.json"), at("new.md")}, {at("missing-input")}));
 }
 
