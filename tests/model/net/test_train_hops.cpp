@@ -13,6 +13,7 @@
 #include "model/net/trainer.h"
 #include "sanitized.h"
 #include "synthetic.h"
+#include "test_support/temp_dir.h"
 
 namespace {
 
@@ -23,8 +24,8 @@ using model::testing::kSanitized;
 TEST(TrainHops, TinyModelLearnsToRetrieveTheReference) {
   auto set = model::testing::make_synthetic_set(/*scenes=*/40, /*train=*/40, /*seed=*/23);
   model::testing::add_reference_records(set);
-  const auto dir = fs::temp_directory_path() / ("sl_net_hops_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const test_support::TempDir tmp("net_hops");
+  const fs::path& dir = tmp.path();
   auto cfg = model::tiny_config();
   cfg.variant = model::Variant::prl_keype_hops;
   model::TrainOptions opt;

@@ -14,6 +14,7 @@
 #include "model/net/tokenizer.h"
 #include "model/net/trainer.h"
 #include "synthetic.h"
+#include "test_support/temp_dir.h"
 
 namespace {
 
@@ -40,13 +41,10 @@ std::vector<std::string> progress_lines(const std::string& log_path) {
 class TrainResume : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("sl_net_resume_" + std::to_string(::getpid()));
-    fs::create_directories(dir_);
     set_ = model::testing::make_synthetic_set(/*scenes=*/10, /*train=*/10, /*seed=*/5);
     cfg_ = model::tiny_config();
     cfg_.scans_per_step = 2;
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   model::TrainOptions options(const std::string& name) const {
     model::TrainOptions o;
@@ -65,7 +63,8 @@ class TrainResume : public ::testing::Test {
 
   static constexpr int64_t kTotal = 9;
   static constexpr int kScans = 10;  // the synthetic set's scans: stop_requested is polled once for each
-  fs::path dir_;
+  test_support::TempDir tmp_{"net_resume"};
+  const fs::path& dir_ = tmp_.path();
   model::testing::SyntheticSet set_;
   model::NetConfig cfg_;
 };

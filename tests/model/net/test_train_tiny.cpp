@@ -14,6 +14,7 @@
 #include "model/net/trainer.h"
 #include "sanitized.h"
 #include "synthetic.h"
+#include "test_support/temp_dir.h"
 
 namespace {
 
@@ -29,8 +30,8 @@ double mean(const std::vector<double>& v, size_t b, size_t e) {
 
 TEST(TrainTiny, LossFallsAndTrainAccuracyBeatsChance) {
   auto set = model::testing::make_synthetic_set(/*scenes=*/56, /*train=*/40, /*seed=*/21);
-  const auto dir = fs::temp_directory_path() / ("sl_net_train_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
+  const test_support::TempDir tmp("net_train");
+  const fs::path& dir = tmp.path();
   auto cfg = model::tiny_config();
   model::TrainOptions opt;
   opt.out = (dir / "tiny.ckpt").string();
@@ -138,7 +139,6 @@ TEST(TrainTiny, LossFallsAndTrainAccuracyBeatsChance) {
   again.threads = 1;
   auto sum2 = model::train_model(cfg, data, again);
   EXPECT_EQ(sum2.steps, sum.steps);
-  fs::remove_all(dir);
 }
 
 }  // namespace
