@@ -48,7 +48,8 @@ std::vector<OptionDef> studio_options() {
       int_option("bench-sweeps", "K", "aggregate K copies of the scan for the benchmark (default 1)", 1, 50),
       int_option("frames", "N", "quit after N frames (scripted runs; 0 = run until closed)", 0, 1e9),
       path_option("ui-map", "FILE", "write the rectangles of the main widgets as JSON (scripted GUI tests)"),
-      text_option("layers", "L1,L2,...", "canvas layers shown at start: " + layer_key_list() + ", or none (default: all but objectness)"),
+      text_option("layers", "L1,L2,...",
+                  "canvas layers shown at start: " + layer_key_list() + ", or none (default: all but objectness)"),
       switch_option("live", "run the checkpoint(s) on the selected record at start-up (as the Live panel's "
                             "button does) and print the answer"),
       text_option("ask", "Q", "ask the checkpoint(s) the question Q about the shown scan at start-up"),

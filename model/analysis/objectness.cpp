@@ -81,7 +81,8 @@ BevClusters bev_clusters(const std::vector<LidarPoint>& points, const std::vecto
     const float h = p.z - ground[n];
     if (!(std::fabs(p.x) <= kReach && std::fabs(p.y) <= kReach && h >= rule.slice_lo)) continue;
     if (double(p.x) * p.x + double(p.y) * p.y < double(rule.min_range) * rule.min_range) continue;
-    const int32_t i = static_cast<int32_t>(std::floor(p.x / rule.cell)), j = static_cast<int32_t>(std::floor(p.y / rule.cell));
+    const int32_t i = static_cast<int32_t>(std::floor(p.x / rule.cell));
+    const int32_t j = static_cast<int32_t>(std::floor(p.y / rule.cell));
     auto [it, fresh] = index.try_emplace(key(i, j), cells.size());
     if (fresh) cells.push_back(Cell{i, j});
     Cell& c = cells[it->second];
@@ -126,7 +127,8 @@ BevClusters bev_clusters(const std::vector<LidarPoint>& points, const std::vecto
     BevCluster& b = out.clusters[k];
     for (size_t c : clusters[k].cells) b.top = std::max(b.top, cells[c].top);
     extent(cells, clusters[k], rule.cell, &b.length, &b.width);
-    b.object_like = b.length <= rule.max_length && b.width <= rule.max_width && b.top <= rule.max_height && b.top >= rule.min_height;
+    b.object_like = b.length <= rule.max_length && b.width <= rule.max_width && b.top <= rule.max_height &&
+                    b.top >= rule.min_height;
   }
   out.of_point.assign(points.size(), -1);
   for (size_t n = 0; n < points.size(); ++n) {

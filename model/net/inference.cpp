@@ -107,7 +107,8 @@ Trace InferenceSession::answer(const std::string& question, const std::string& q
   tr.variant = variant_name(m.cfg.variant);
   tr.encoder_ms = m.encoder_ms;
   tr.sample_token = m.sample_token;
-  if (variant_uses_prl(m.cfg.variant)) tr.prl = PrlParams{m.cfg.r_agg, m.cfg.r_nms, m.cfg.M, m.cfg.seed_min_fg, m.cfg.seed_objectness};
+  if (variant_uses_prl(m.cfg.variant))
+    tr.prl = PrlParams{m.cfg.r_agg, m.cfg.r_nms, m.cfg.M, m.cfg.seed_min_fg, m.cfg.seed_objectness};
   const auto t_lm = std::chrono::steady_clock::now();
   // Greedy decoding. Every <loc> is read out by PRL from its hidden state; the hop variants
   // feed each readout's proposal back into the next input and ground the reference (and the

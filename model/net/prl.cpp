@@ -114,7 +114,8 @@ Proposals PrlHeadImpl::proposals(const torch::Tensor& F, const torch::Tensor& c,
                                  const torch::Tensor& object_like) {
   // a_i = g_prop(F_i) + eta * sg(||F_i||)
   auto a = g2->forward(torch::gelu(g1->forward(F))).squeeze(1) + cfg.eta * F.detach().norm(2, 1);  // (P)
-  return aggregate_proposals(a, F, c, cfg.M, cfg.r_nms, cfg.r_agg, seed_candidates(p_fg, cfg.seed_min_fg, cfg.seed_objectness ? object_like : torch::Tensor()));
+  const auto candidate = seed_candidates(p_fg, cfg.seed_min_fg, cfg.seed_objectness ? object_like : torch::Tensor());
+  return aggregate_proposals(a, F, c, cfg.M, cfg.r_nms, cfg.r_agg, candidate);
 }
 
 torch::Tensor PrlHeadImpl::keys(const torch::Tensor& f, const torch::Tensor& p) {

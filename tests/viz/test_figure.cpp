@@ -176,9 +176,10 @@ TEST(Builders, ObjectnessLayerDrawsWhatTheGateCallsObjectLike) {
   viz::FigureOptions opt;
   EXPECT_EQ(layer(viz::build_scene_figure(fx.scene, nullptr, nullptr, opt).panels.at(0)), nullptr) << "off by default";
   opt.layers.objectness = true;
-  for (const viz::Panel& p : std::vector<viz::Panel>{viz::build_scene_figure(fx.scene, nullptr, nullptr, opt).panels.at(0),
-                              viz::build_alpha_figure(fx.scene, &fx.qa, &fx.trace, opt).panels.at(0),
-                              viz::build_qa_figure(fx.scene, &fx.qa, &fx.trace, opt).panels.at(0)}) {
+  const std::vector<viz::Panel> panels{viz::build_scene_figure(fx.scene, nullptr, nullptr, opt).panels.at(0),
+                                       viz::build_alpha_figure(fx.scene, &fx.qa, &fx.trace, opt).panels.at(0),
+                                       viz::build_qa_figure(fx.scene, &fx.qa, &fx.trace, opt).panels.at(0)};
+  for (const viz::Panel& p : panels) {
     const viz::PointLayer* l = layer(p);
     ASSERT_NE(l, nullptr) << p.title;
     EXPECT_EQ(l->xy, want) << p.title;

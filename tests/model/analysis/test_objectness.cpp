@@ -26,7 +26,8 @@ void add_block(std::vector<LidarPoint>& pts, float x0, float x1, float y0, float
 
 struct Street {
   std::vector<LidarPoint> pts;
-  size_t roof = 0, car = 0, pedestrian = 0, cone = 0, wall = 0, facade = 0, curb = 0, trunk = 0, sheltered = 0, canopy = 0;
+  size_t roof = 0, car = 0, pedestrian = 0, cone = 0, wall = 0, facade = 0, curb = 0, trunk = 0;
+  size_t sheltered = 0, canopy = 0;
 };
 
 // Each element starts at the index recorded for it.

@@ -282,9 +282,8 @@ TEST_F(TrainResume, RefusesAnEncoderTrainedOnAnotherHeightInput) {
     ADD_FAILURE() << "an initial model with another height input was accepted";
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find(base.out), std::string::npos) << e.what();
-    EXPECT_NE(std::string(e.what()).find("height_above_ground = " + std::string(cfg_.height_above_ground ? "false" : "true")),
-              std::string::npos)
-        << e.what();
+    const std::string trained = cfg_.height_above_ground ? "false" : "true";  // the base run's value
+    EXPECT_NE(std::string(e.what()).find("height_above_ground = " + trained), std::string::npos) << e.what();
   }
 }
 
