@@ -190,7 +190,8 @@ TEST(Builders, ObjectnessLayerDrawsWhatTheGateCallsObjectLike) {
   viz::BevCanvasOptions co;
   EXPECT_EQ(layer(viz::build_bev_canvas({&fx.scene, &fx.qa, &fx.trace}, co)), nullptr);
   co.layers.objectness = true;
-  const viz::PointLayer* l = layer(viz::build_bev_canvas({&fx.scene, &fx.qa, &fx.trace}, co));
+  const viz::Panel canvas = viz::build_bev_canvas({&fx.scene, &fx.qa, &fx.trace}, co);
+  const viz::PointLayer* l = layer(canvas);
   ASSERT_NE(l, nullptr);
   EXPECT_EQ(l->xy, want);
 }
