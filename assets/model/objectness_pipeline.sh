@@ -36,12 +36,25 @@ stage train_objectness "objectness.ckpt" \
 stage eval_objectness "eval_val_objectness.json" \
   "$BIN" eval --checkpoint "$WORK/objectness.export.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --split val \
   --out "$WORK/eval_val_objectness.json" --md "$WORK/eval_val_objectness.md" --traces "$WORK/traces_val_objectness.jsonl"
+# The control: the same 6000 steps from the same model without the objectness gate
+# (transfer_config.json, the initial model's own config), so that the comparison separates the
+# gate from the extra steps.
+# shellcheck disable=SC2046
+stage train_objectness_control "objectness_control.ckpt" \
+  "$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa_dense.jsonl" --variant prl_keype_hops_offset \
+  --config assets/model/transfer_config.json --out "$WORK/objectness_control.ckpt" \
+  --export "$WORK/objectness_control.export.ckpt" --max-steps "$STEPS" --epochs 1000 --threads 2 --save-every 200 \
+  --log-every 20 --time-budget "$TIME_BUDGET" --log "$WORK/train_objectness_control.log" --quiet \
+  $(start_flag "$WORK/objectness_control.ckpt")
+stage eval_objectness_control "eval_val_objectness_control.json" \
+  "$BIN" eval --checkpoint "$WORK/objectness_control.export.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" \
+  --split val --out "$WORK/eval_val_objectness_control.json" --md "$WORK/eval_val_objectness_control.md"
 # The initial model with the gate switched on and nothing trained: what the gate alone does.
 stage eval_gate_only "eval_val_gate_only.json" \
   "$BIN" eval --checkpoint "$WORK/objectness_init.ckpt" --seed-objectness on --dataroot "$WORK/sim" \
   --qa "$WORK/qa.jsonl" --split val --out "$WORK/eval_val_gate_only.json" --md "$WORK/eval_val_gate_only.md"
 if [ -n "$REAL" ]; then
-  for m in objectness_init objectness.export; do
+  for m in objectness_init objectness.export objectness_control.export; do
     "$BIN" eval --checkpoint "$WORK/$m.ckpt" --dataroot "$REAL" --qa "$REAL/qa_all_valid.jsonl" --split all \
       --out "$WORK/real_$m.json" --md "$WORK/real_$m.md" --traces "$WORK/real_traces_$m.jsonl"
   done
