@@ -23,7 +23,6 @@ mkdir -p "$WORK/stages"
 [ -f "$WORK/objectness_init.ckpt" ] || cp "$INIT" "$WORK/objectness_init.ckpt"
 
 . "$(dirname "$0")/pipeline_lib.sh"
-start_flag() { [ -f "$1" ] && echo "--resume $1" || echo "--init $WORK/objectness_init.ckpt"; }
 
 data_stages
 # Every dense train question, on the initial model's own encoder (its tokens are cached).
@@ -32,7 +31,7 @@ stage train_objectness "objectness.ckpt" \
   "$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa_dense.jsonl" --variant prl_keype_hops_offset --config "$CFG" \
   --out "$WORK/objectness.ckpt" --export "$WORK/objectness.export.ckpt" \
   --max-steps "$STEPS" --epochs 1000 --threads 2 --save-every 200 --log-every 20 --time-budget "$TIME_BUDGET" \
-  --log "$WORK/train_objectness.log" --quiet $(start_flag "$WORK/objectness.ckpt")
+  --log "$WORK/train_objectness.log" --quiet $(start_flag "$WORK/objectness.ckpt" "$WORK/objectness_init.ckpt")
 stage eval_objectness "eval_val_objectness.json" \
   "$BIN" eval --checkpoint "$WORK/objectness.export.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --split val \
   --out "$WORK/eval_val_objectness.json" --md "$WORK/eval_val_objectness.md" --traces "$WORK/traces_val_objectness.jsonl"
@@ -45,7 +44,7 @@ stage train_objectness_control "objectness_control.ckpt" \
   --config assets/model/transfer_config.json --out "$WORK/objectness_control.ckpt" \
   --export "$WORK/objectness_control.export.ckpt" --max-steps "$STEPS" --epochs 1000 --threads 2 --save-every 200 \
   --log-every 20 --time-budget "$TIME_BUDGET" --log "$WORK/train_objectness_control.log" --quiet \
-  $(start_flag "$WORK/objectness_control.ckpt")
+  $(start_flag "$WORK/objectness_control.ckpt" "$WORK/objectness_init.ckpt")
 stage eval_objectness_control "eval_val_objectness_control.json" \
   "$BIN" eval --checkpoint "$WORK/objectness_control.export.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" \
   --split val --out "$WORK/eval_val_objectness_control.json" --md "$WORK/eval_val_objectness_control.md"

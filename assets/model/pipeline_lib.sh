@@ -12,6 +12,10 @@ stage() {
   mv "$WORK/stages/$name.tmp" "$WORK/stages/$name.done"
 }
 
+# start_flag CKPT INIT: "--resume CKPT" when a run left CKPT (it continues exactly), else
+# "--init INIT" (the model a training stage starts from).
+start_flag() { [ -f "$1" ] && echo "--resume $1" || echo "--init $2"; }
+
 # The street-world data of the shipped models, deterministic in its seeds (regenerating it gives
 # the bytes that assets/model/stages/ records).
 data_stages() {

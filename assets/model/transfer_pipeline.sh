@@ -24,7 +24,6 @@ mkdir -p "$WORK/stages"
 [ -f "$WORK/init.ckpt" ] || cp "$INIT" "$WORK/init.ckpt"
 
 . "$(dirname "$0")/pipeline_lib.sh"
-start_flag() { [ -f "$1" ] && echo "--resume $1" || echo "--init $WORK/init.ckpt"; }
 
 data_stages
 # One epoch of the 7600 train keyframes, with each point's height above the ground of its cell
@@ -39,7 +38,7 @@ stage train_transfer "transfer.ckpt" \
   "$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa_dense.jsonl" --variant prl_keype_hops_offset --config "$CFG" \
   --encoder "$WORK/encoder_ground.ckpt" --out "$WORK/transfer.ckpt" --export "$WORK/transfer.export.ckpt" \
   --max-steps "$STEPS" --epochs 1000 --threads 2 --save-every 200 --log-every 20 --time-budget "$TIME_BUDGET" \
-  --log "$WORK/train_transfer.log" --quiet $(start_flag "$WORK/transfer.ckpt")
+  --log "$WORK/train_transfer.log" --quiet $(start_flag "$WORK/transfer.ckpt" "$WORK/init.ckpt")
 stage eval_transfer "eval_val_transfer.json" \
   "$BIN" eval --checkpoint "$WORK/transfer.export.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --split val \
   --out "$WORK/eval_val_transfer.json" --md "$WORK/eval_val_transfer.md" --traces "$WORK/traces_val_transfer.jsonl"
@@ -50,7 +49,7 @@ stage train_control "control.ckpt" \
   "$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa_dense.jsonl" --variant prl_keype_hops_offset \
   --config assets/model/transfer_control_config.json --out "$WORK/control.ckpt" --export "$WORK/control.export.ckpt" \
   --max-steps "$STEPS" --epochs 1000 --threads 2 --save-every 200 --log-every 20 --time-budget "$TIME_BUDGET" \
-  --log "$WORK/train_control.log" --quiet $(start_flag "$WORK/control.ckpt")
+  --log "$WORK/train_control.log" --quiet $(start_flag "$WORK/control.ckpt" "$WORK/init.ckpt")
 stage eval_control "eval_val_control.json" \
   "$BIN" eval --checkpoint "$WORK/control.export.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --split val \
   --out "$WORK/eval_val_control.json" --md "$WORK/eval_val_control.md" --traces "$WORK/traces_val_control.jsonl"

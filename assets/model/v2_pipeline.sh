@@ -33,7 +33,6 @@ mkdir -p "$WORK/stages"
 
 . "$(dirname "$0")/pipeline_lib.sh"
 # A training run starts from INIT, or resumes from its own checkpoint when one is there.
-start_flag() { [ -f "$1" ] && echo "--resume $1" || echo "--init $INIT"; }
 
 # The base model's data, regenerated bit for bit (the hashes equal those in assets/model/stages/).
 data_stages
@@ -46,7 +45,7 @@ run() {  # run VARIANT
     "$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa_train_$KEYFRAMES.jsonl" --variant "$1" --config "$CFG" \
     --out "$WORK/$1$TAG.ckpt" --export "$WORK/$1$TAG.export.ckpt" --max-steps "$STEPS" --epochs 1000 --threads 1 \
     --save-every 200 --log-every 20 --time-budget "$TIME_BUDGET" --log "$WORK/train_$1$TAG.log" --quiet \
-    $(start_flag "$WORK/$1$TAG.ckpt")
+    $(start_flag "$WORK/$1$TAG.ckpt" "$INIT")
 }
 pids=""
 for v in $VARIANTS; do
