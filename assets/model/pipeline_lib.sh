@@ -32,3 +32,31 @@ data_stages() {
     --object-identification 2 --object-identification-prob 1.0 --single-step 4 --multi-step 4 --maneuver 3 \
     --stats "$WORK/qa_dense_stats.md"
 }
+
+# lm_stage NAME CONFIG INIT [TRAIN FLAGS...]: continues INIT for STEPS optimiser steps (the
+# total, also when resuming) on every dense train question with CONFIG, variant
+# prl_keype_hops_offset, THREADS threads (default 2) and TIME_BUDGET (s) as its safety stop;
+# writes WORK/NAME.ckpt (the resumable state), WORK/NAME.export.ckpt (weights only) and
+# WORK/train_NAME.log. An interrupted run resumes exactly from WORK/NAME.ckpt.
+lm_stage() {
+  n=$1; cfg=$2; init=$3; shift 3
+  # shellcheck disable=SC2046
+  stage "train_$n" "$n.ckpt" \
+    "$BIN" train --dataroot "$WORK/sim" --qa "$WORK/qa_dense.jsonl" --variant prl_keype_hops_offset --config "$cfg" \
+    --out "$WORK/$n.ckpt" --export "$WORK/$n.export.ckpt" --max-steps "$STEPS" --epochs 1000 \
+    --threads "${THREADS:-2}" --save-every 200 --log-every 20 --time-budget "$TIME_BUDGET" \
+    --log "$WORK/train_$n.log" --quiet $(start_flag "$WORK/$n.ckpt" "$init") "$@"
+}
+
+# eval_stage NAME: the val split of the evaluation QA for WORK/NAME.export.ckpt, with traces;
+# then, when REAL names a real nuScenes dataroot with qa_all_valid.jsonl, the same model on it.
+eval_stage() {
+  n=$1
+  stage "eval_$n" "eval_val_$n.json" \
+    "$BIN" eval --checkpoint "$WORK/$n.export.ckpt" --dataroot "$WORK/sim" --qa "$WORK/qa.jsonl" --split val \
+    --out "$WORK/eval_val_$n.json" --md "$WORK/eval_val_$n.md" --traces "$WORK/traces_val_$n.jsonl"
+  if [ -n "${REAL:-}" ]; then
+    "$BIN" eval --checkpoint "$WORK/$n.export.ckpt" --dataroot "$REAL" --qa "$REAL/qa_all_valid.jsonl" --split all \
+      --out "$WORK/real_$n.json" --md "$WORK/real_$n.md" --traces "$WORK/real_traces_$n.jsonl"
+  fi
+}

@@ -75,7 +75,8 @@ NetConfig tiny_config() {
   X(R) X(d_attn) X(min_ref_points) X(lambda_prl) X(lambda_con) X(tau) X(pos_box_margin)      \
   X(pos_radius_no_box) X(lr_lm) X(lr_encoder) X(weight_decay) X(warmup_ratio) X(adam_beta1)  \
   X(adam_beta2) X(epochs) X(scans_per_step) X(freeze_encoder) X(grad_clip) X(near_range) \
-  X(offset_bound) X(seed_min_fg) X(height_above_ground) X(seed_objectness)
+  X(offset_bound) X(seed_min_fg) X(height_above_ground) X(seed_objectness) \
+  X(class_evidence)
 
 namespace {
 

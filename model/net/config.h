@@ -73,6 +73,12 @@ struct NetConfig {
   // of the scan (model/analysis/objectness.h: compact, and no taller than a truck), so that
   // walls, fences, hedges and canopies cannot become proposals; false = the paper's seeds.
   bool seed_objectness = false;
+  // Class evidence [ours]: each token's class probabilities from the pretrained segmentation
+  // head (softmax over the num_seg_classes lidarseg categories) enter the proposal keys
+  // (k_j += W_c pi_j, pi_j aggregated like f_j) and the LM prefix (+= W_cls pi_i). Both
+  // projections start at zero, so a model continued with it begins exactly as it was; false =
+  // the paper's keys and prefix.
+  bool class_evidence = false;
   // prl_keype_offset only: p^ += offset_bound * tanh(MLP([h_loc, f_j*, phi(p^)])), so each
   // component of the offset lies within [-offset_bound, offset_bound] metres.
   float offset_bound = 3.0f;

@@ -128,6 +128,7 @@ PointTokens PointEncoderImpl::select_tokens(const EncoderOutput& out, const Enco
   t.F = out.F.index_select(0, keep);                   // (P,C)
   t.p_fg = log_fg.index_select(0, keep).exp();         // (P)
   if (in.object_like.defined()) t.object_like = in.object_like.index_select(0, keep);
+  if (cfg.class_evidence) t.cls = torch::softmax(out.seg_logits.detach().index_select(0, keep), 1);
   return t;
 }
 

@@ -36,6 +36,8 @@ struct PointTokens {
                           //     lidarseg categories); undefined for tokens made by hand
   torch::Tensor object_like;  // (P) bool, EncoderInput::object_like of each token; undefined
                               //     without the objectness gate
+  torch::Tensor cls;      // (P,num_seg_classes) the segmentation head's class probabilities
+                          //     (softmax, no gradient); only with NetConfig::class_evidence
 };
 
 struct EncoderOutput {

@@ -108,26 +108,33 @@ PrlHeadImpl::PrlHeadImpl(const NetConfig& c, int C) : cfg(c), key_pe(variant_use
     off2->weight.zero_();
     off2->bias.zero_();
   }
+  if (cfg.class_evidence) {
+    W_c = register_module("W_c", torch::nn::Linear(torch::nn::LinearOptions(cfg.num_seg_classes, cfg.d_attn).bias(false)));
+    W_c->weight.zero_();  // begins as the keys without class evidence
+  }
 }
 
 Proposals PrlHeadImpl::proposals(const torch::Tensor& F, const torch::Tensor& c, const torch::Tensor& p_fg,
-                                 const torch::Tensor& object_like) {
+                                 const torch::Tensor& object_like, const torch::Tensor& cls) {
   // a_i = g_prop(F_i) + eta * sg(||F_i||)
   auto a = g2->forward(torch::gelu(g1->forward(F))).squeeze(1) + cfg.eta * F.detach().norm(2, 1);  // (P)
   const auto candidate = seed_candidates(p_fg, cfg.seed_min_fg, cfg.seed_objectness ? object_like : torch::Tensor());
-  return aggregate_proposals(a, F, c, cfg.M, cfg.r_nms, cfg.r_agg, candidate);
+  auto pr = aggregate_proposals(a, F, c, cfg.M, cfg.r_nms, cfg.r_agg, candidate);
+  if (W_c && cls.defined()) pr.cls = torch::matmul(pr.w, cls);        // (M',K) pi_j
+  return pr;
 }
 
-torch::Tensor PrlHeadImpl::keys(const torch::Tensor& f, const torch::Tensor& p) {
-  auto k = W_k->forward(f);                                            // (M',d_attn)
-  if (key_pe) k = k + W_p->forward(fourier_features(p, cfg.B, cfg.R));  // + W_p phi(p_j)
+torch::Tensor PrlHeadImpl::keys(const Proposals& props) {
+  auto k = W_k->forward(props.f);                                            // (M',d_attn)
+  if (key_pe) k = k + W_p->forward(fourier_features(props.p, cfg.B, cfg.R));  // + W_p phi(p_j)
+  if (W_c && props.cls.defined()) k = k + W_c->forward(props.cls);           // + W_c pi_j
   return k;
 }
 
 PrlOutput PrlHeadImpl::forward(const torch::Tensor& h_loc, const Proposals& props, const torch::Tensor& F,
                                const torch::Tensor& c) {
   auto q = W_q->forward(h_loc);                                        // (Q,d_attn)
-  auto out = retrieve_and_refine(q, keys(props.f, props.p), W_k2->forward(F), c, props, cfg.r_agg, cfg.min_ref_points);
+  auto out = retrieve_and_refine(q, keys(props), W_k2->forward(F), c, props, cfg.r_agg, cfg.min_ref_points);
   if (off1) {
     // Delta(h_loc, f_j*): what the question asks, what the retrieved proposal is, and where it
     // lies (the side the sensor saw); the box centre may lie behind the only face with points.

@@ -19,6 +19,8 @@ struct Proposals {
   torch::Tensor w;       // (M',P) w_ij = softmax_{i in N(j)} a_i (0 outside N(j))
   torch::Tensor f;       // (M',C) f_j = sum_i w_ij F_i
   torch::Tensor p;       // (M',2) p_j = sum_i w_ij c_i
+  torch::Tensor cls;     // (M',K) pi_j = sum_i w_ij pi_i, class evidence (NetConfig::class_evidence);
+                         //        undefined without it
 };
 
 // Per question batch.
@@ -71,12 +73,15 @@ struct PrlHeadImpl : torch::nn::Module {
   // F (P,C), c (P,2), p_fg (P) the tokens' foreground probability, object_like (P) bool (each
   // may be undefined) -> proposals; seeds where seed_candidates lets them (cfg.seed_min_fg,
   // and object_like when cfg.seed_objectness).
+  // With cfg.class_evidence, `cls` (P,K) the tokens' class probabilities gives each proposal
+  // pi_j, aggregated with the same w_ij as f_j.
   Proposals proposals(const torch::Tensor& F, const torch::Tensor& c, const torch::Tensor& p_fg = {},
-                      const torch::Tensor& object_like = {});
+                      const torch::Tensor& object_like = {}, const torch::Tensor& cls = {});
   // h_loc (Q,d_model) -> PRL output over `props` (with the offset for prl_keype_offset)
   PrlOutput forward(const torch::Tensor& h_loc, const Proposals& props, const torch::Tensor& F, const torch::Tensor& c);
-  // f (M',C), p (M',2) -> k (M',d_attn) = f W_k (+ W_p phi(p) with Key PE)
-  torch::Tensor keys(const torch::Tensor& f, const torch::Tensor& p);
+  // proposals -> k (M',d_attn) = f_j W_k (+ W_p phi(p_j) with Key PE) (+ W_c pi_j with class
+  // evidence, where the proposals carry pi_j)
+  torch::Tensor keys(const Proposals& props);
 
   NetConfig cfg;
   bool key_pe;
@@ -85,6 +90,8 @@ struct PrlHeadImpl : torch::nn::Module {
   // prl_keype_offset: the offset MLP on [h_loc, f_j*, phi(p^)]; absent (null) otherwise, so
   // the other variants' checkpoints hold exactly the paper's tensors.
   torch::nn::Linear off1{nullptr}, off2{nullptr};
+  // class_evidence only: pi_j -> key, starting at zero; absent otherwise.
+  torch::nn::Linear W_c{nullptr};
 };
 TORCH_MODULE(PrlHead);
 

@@ -35,19 +35,26 @@ SpatialLmImpl::SpatialLmImpl(const NetConfig& c, const Tokenizer& tok) : cfg(c) 
     torch::NoGradGuard ng;
     hop_fb->weight.zero_();  // the hop variants begin without feedback (and from a prl_keype model)
   }
+  if (cfg.class_evidence) {
+    proj_cls = register_module("proj_cls", torch::nn::Linear(torch::nn::LinearOptions(cfg.num_seg_classes, d).bias(false)));
+    torch::NoGradGuard ng;
+    proj_cls->weight.zero_();  // begins as the prefix without class evidence
+  }
 }
 
-torch::Tensor SpatialLmImpl::project(const torch::Tensor& F, const torch::Tensor& c) {
-  return proj2->forward(torch::gelu(proj1->forward(F))) +
-         proj_pos->forward(fourier_features(c, cfg.fourier_bands_c, cfg.R));  // (P,d)
+torch::Tensor SpatialLmImpl::project(const PointTokens& tokens) {
+  auto x = proj2->forward(torch::gelu(proj1->forward(tokens.F))) +
+           proj_pos->forward(fourier_features(tokens.c, cfg.fourier_bands_c, cfg.R));  // (P,d)
+  if (proj_cls && tokens.cls.defined()) x = x + proj_cls->forward(tokens.cls);
+  return x;
 }
 
 ScanState SpatialLmImpl::prepare(const PointTokens& tokens) {
   ScanState st;
   st.tokens = tokens;
-  st.prefix = project(tokens.F, tokens.c);
+  st.prefix = project(tokens);
   st.cache = lm->run_prefix(st.prefix);
-  if (variant_uses_prl(cfg.variant)) st.props = prl->proposals(tokens.F, tokens.c, tokens.p_fg, tokens.object_like);
+  if (variant_uses_prl(cfg.variant)) st.props = prl->proposals(tokens.F, tokens.c, tokens.p_fg, tokens.object_like, tokens.cls);
   return st;
 }
 

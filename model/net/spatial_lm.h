@@ -25,8 +25,9 @@ struct ScanState {
 struct SpatialLmImpl : torch::nn::Module {
   SpatialLmImpl(const NetConfig& cfg, const Tokenizer& tok);
 
-  // F (P,C), c (P,2) -> prefix (P,d) = MLP(F) + W_c phi(c)
-  torch::Tensor project(const torch::Tensor& F, const torch::Tensor& c);
+  // tokens -> prefix (P,d) = MLP(F) + W_pos phi(c) (+ W_cls pi with class evidence, where the
+  // tokens carry pi)
+  torch::Tensor project(const PointTokens& tokens);
   // Point tokens -> the shared per-scan state (prefix, its LM cache, PRL proposals).
   ScanState prepare(const PointTokens& tokens);
   // ids (Q,T) -> hidden (Q,T,d) with the scan's prefix; `extra` (Q,T,d) as LanguageModel::run_text.
@@ -48,6 +49,7 @@ struct SpatialLmImpl : torch::nn::Module {
   PrlHead prl{nullptr};
   torch::nn::Linear reg1{nullptr}, reg2{nullptr};
   torch::nn::Linear hop_fb{nullptr};  // hop variants only
+  torch::nn::Linear proj_cls{nullptr};  // class_evidence only, starts at zero
 };
 TORCH_MODULE(SpatialLm);
 

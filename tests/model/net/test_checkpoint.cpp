@@ -2,6 +2,7 @@
 // InferenceSession built on it (cached encoding, unknown words named).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -68,6 +69,46 @@ TEST(Checkpoint, RoundTripRestoresEveryTensor) {
   ASSERT_EQ(a.size(), b.size());
   for (size_t i = 0; i < a.size(); ++i) EXPECT_TRUE(torch::equal(a[i].second, b[i].second)) << a[i].first;
   fs::remove(p);
+}
+
+// Class evidence adds exactly two tensors, both restored from the file; a checkpoint written
+// without the flag reads it as false and holds neither.
+TEST(Checkpoint, ClassEvidenceTensorsRoundTripAndOldModelsHaveNone) {
+  auto cfg = model::tiny_config();
+  cfg.class_evidence = true;
+  const auto p = write_model("cls.ckpt", cfg);
+  auto ck = read_checkpoint(p);
+  EXPECT_TRUE(ck.config.class_evidence);
+  model::Tokenizer tok;
+  torch::manual_seed(4);
+  SpatialLm m(cfg, tok);
+  load_tensors(*m, ck, p);
+  torch::manual_seed(9);
+  SpatialLm ref(cfg, tok);
+  {
+    torch::NoGradGuard ng;  // the file holds the zero initialisation; compare a non-zero one too
+    EXPECT_TRUE(torch::equal(m->prl->W_c->weight, ref->prl->W_c->weight));
+    EXPECT_TRUE(torch::equal(m->proj_cls->weight, ref->proj_cls->weight));
+  }
+  std::vector<std::string> names;
+  for (const auto& kv : ck.tensors) names.push_back(kv.first);
+  EXPECT_NE(std::find(names.begin(), names.end(), "prl.W_c.weight"), names.end());
+  EXPECT_NE(std::find(names.begin(), names.end(), "proj_cls.weight"), names.end());
+  const auto old = write_model("nocls.ckpt", model::tiny_config());
+  auto ock = read_checkpoint(old);
+  EXPECT_FALSE(ock.config.class_evidence);
+  for (const auto& kv : ock.tensors) {
+    EXPECT_NE(kv.first, "prl.W_c.weight");
+    EXPECT_NE(kv.first, "proj_cls.weight");
+  }
+  // An old model continued with the flag: the two tensors are the fresh ones, named.
+  std::vector<std::string> fresh;
+  SpatialLm cont(cfg, tok);
+  load_tensors(*cont, ock, old, "", &fresh);
+  std::sort(fresh.begin(), fresh.end());
+  EXPECT_EQ(fresh, (std::vector<std::string>{"prl.W_c.weight", "proj_cls.weight"}));
+  fs::remove(p);
+  fs::remove(old);
 }
 
 TEST(Checkpoint, CorruptTruncatedAndMismatchedFilesAreRefused) {

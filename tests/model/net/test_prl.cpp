@@ -231,13 +231,78 @@ TEST(Prl, KeyPeWithZeroWpEqualsPlainKeys) {
     keype->W_k->weight.copy_(plain->W_k->weight);
   }
   EXPECT_EQ(keype->W_p->weight.abs().sum().item<float>(), 0.0f);  // zero-initialised
-  auto f = torch::randn({7, 16}), p = torch::randn({7, 2}) * 20;
-  EXPECT_TRUE(torch::allclose(plain->keys(f, p), keype->keys(f, p)));
+  Proposals props;
+  props.f = torch::randn({7, 16});
+  props.p = torch::randn({7, 2}) * 20;
+  EXPECT_TRUE(torch::allclose(plain->keys(props), keype->keys(props)));
   {
     torch::NoGradGuard ng;
     keype->W_p->weight.fill_(0.1f);
   }
-  EXPECT_FALSE(torch::allclose(plain->keys(f, p), keype->keys(f, p)));
+  EXPECT_FALSE(torch::allclose(plain->keys(props), keype->keys(props)));
+}
+
+// Class evidence: pi_j is the w_ij-weighted mean of the tokens' class probabilities (the same
+// weights as f_j), W_c starts at zero (the keys of the model without it), and W_c pi_j is
+// exactly what it adds to k_j.
+TEST(Prl, ClassEvidenceAggregatesLikeFeaturesAndStartsAtZero) {
+  model::NetConfig cfg;
+  cfg.variant = model::Variant::prl_keype;
+  cfg.M = 8;
+  cfg.num_seg_classes = 5;
+  torch::manual_seed(7);
+  PrlHead plain(cfg, 16);
+  cfg.class_evidence = true;
+  torch::manual_seed(7);
+  PrlHead head(cfg, 16);
+  EXPECT_FALSE(plain->W_c) << "no class-evidence tensor without the flag";
+  ASSERT_TRUE(head->W_c);
+  EXPECT_EQ(head->W_c->weight.abs().sum().item<float>(), 0.0f);
+  auto F = torch::randn({40, 16});
+  auto c = torch::rand({40, 2}) * 40;
+  auto cls = torch::softmax(torch::randn({40, 5}), 1);
+  auto props = head->proposals(F, c, {}, {}, cls);
+  ASSERT_TRUE(props.cls.defined());
+  EXPECT_TRUE(torch::allclose(props.cls, torch::matmul(props.w, cls)));
+  EXPECT_TRUE(torch::allclose(props.cls.sum(1), torch::ones({props.cls.size(0)}), 1e-5, 1e-6)) << "still a distribution";
+  EXPECT_FALSE(plain->proposals(F, c, {}, {}, cls).cls.defined()) << "ignored without the flag";
+  EXPECT_TRUE(torch::allclose(head->keys(props), plain->keys(props)));
+  {
+    torch::NoGradGuard ng;
+    head->W_c->weight.normal_();
+  }
+  EXPECT_TRUE(torch::allclose(head->keys(props) - plain->keys(props), torch::matmul(props.cls, head->W_c->weight.t()),
+                              1e-5, 1e-5));
+}
+
+// A query that asks for class 2 retrieves the proposal whose tokens the segmentation head calls
+// class 2, although every proposal has the same features: the class reaches alpha through W_c.
+TEST(Prl, ClassEvidenceLetsTheQueryRetrieveByClass) {
+  model::NetConfig cfg;
+  cfg.variant = model::Variant::prl;
+  cfg.M = 8;
+  cfg.num_seg_classes = 3;
+  cfg.d_attn = 3;
+  cfg.class_evidence = true;
+  PrlHead head(cfg, 4);
+  auto F = torch::ones({6, 4});
+  auto c = torch::tensor({{0.0f, 0.0f}, {0.5f, 0.0f}, {10.0f, 0.0f}, {10.5f, 0.0f}, {20.0f, 0.0f}, {20.5f, 0.0f}});
+  auto cls = torch::tensor({{1.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {0.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f},
+                            {0.0f, 1.0f, 0.0f}, {0.0f, 1.0f, 0.0f}});
+  {
+    torch::NoGradGuard ng;
+    head->W_c->weight.copy_(torch::eye(3) * 4.0f);  // k_j = f_j W_k + 4 pi_j
+    head->W_q->weight.zero_();
+    head->W_q->weight.index_put_({2, 0}, 1.0f);  // q = (0, 0, h_0)
+  }
+  auto props = head->proposals(F, c, {}, {}, cls);
+  ASSERT_EQ(props.seeds.size(0), 3);
+  auto h = torch::zeros({1, cfg.d_model});
+  h.index_put_({0, 0}, 1.0f);
+  auto out = head->forward(h, props, F, c);
+  const auto j = out.j_star[0].item<int64_t>();
+  EXPECT_NEAR(props.p[j][0].item<float>(), 10.25f, 1e-4) << "the class-2 proposal";
+  EXPECT_GT(out.alpha[0][j].item<float>(), 0.5f);
 }
 
 // Objective through the differentiable path: a -> w_ij -> f_j, p_j -> s, alpha -> p~, beta -> p^.

@@ -207,3 +207,34 @@ TEST(Shapes, ObjectnessFlagsReachTheTokens) {
   cfg.seed_objectness = false;
   EXPECT_FALSE(model::net::scan_to_input(pts, cfg).object_like.defined());
 }
+
+// class_evidence: the tokens carry the segmentation head's class probabilities of their own
+// final voxels (rows of the softmax), and the prefix gains W_cls pi, zero at the start.
+TEST(Shapes, ClassEvidenceTokensCarryTheirSegmentationProbabilities) {
+  auto cfg = model::tiny_config();
+  cfg.class_evidence = true;
+  torch::manual_seed(2);
+  model::Tokenizer tok;
+  model::net::SpatialLm m(cfg, tok);
+  auto set = model::testing::make_synthetic_set(1, 1, 3);
+  auto in = model::net::scan_to_input(set.scenes[0].points, cfg);
+  auto out = m->encoder->forward(in);
+  auto t = m->encoder->select_tokens(out, in);
+  ASSERT_TRUE(t.cls.defined());
+  ASSERT_EQ(t.cls.size(0), t.c.size(0));
+  ASSERT_EQ(t.cls.size(1), cfg.num_seg_classes);
+  EXPECT_TRUE(torch::allclose(t.cls, torch::softmax(out.seg_logits.index_select(0, t.index), 1)));
+  EXPECT_FALSE(t.cls.requires_grad());
+  auto with = m->project(t);
+  auto without = t;
+  without.cls = torch::Tensor();
+  EXPECT_TRUE(torch::allclose(with, m->project(without))) << "W_cls starts at zero";
+  {
+    torch::NoGradGuard ng;
+    m->proj_cls->weight.fill_(0.5f);
+  }
+  EXPECT_FALSE(torch::allclose(m->project(t), m->project(without)));
+  cfg.class_evidence = false;
+  model::net::PointEncoder plain(cfg);
+  EXPECT_FALSE(plain->select_tokens(plain->forward(in), in).cls.defined());
+}
