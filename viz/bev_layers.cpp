@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <mutex>
 #include <set>
 
 #include "model/analysis/ground.h"
@@ -25,6 +26,27 @@ BoxGlyph box_glyph(const model::Box& b) {
   g.w = float(b.w);
   g.yaw = float(b.yaw);
   return g;
+}
+
+// The objectness flags of a scan's points, computed once per scan: a composite draws the layer
+// in four panels and the studio in every rebuild of its canvas, and the ground and the clusters
+// take tens of milliseconds. One entry, keyed by a hash of the points themselves (so an edited
+// scan is computed again); guarded, as figures may be built on any thread.
+std::vector<char> object_like_flags(const std::vector<model::LidarPoint>& points) {
+  uint64_t h = 1469598103934665603ull;  // FNV-1a over the points' bytes
+  const auto* b = reinterpret_cast<const unsigned char*>(points.data());
+  for (size_t i = 0, n = points.size() * sizeof(model::LidarPoint); i < n; ++i) h = (h ^ b[i]) * 1099511628211ull;
+  static std::mutex mu;
+  static uint64_t cached_hash = 0;
+  static size_t cached_size = 0;
+  static std::vector<char> cached;
+  std::lock_guard<std::mutex> lock(mu);
+  if (cached_hash != h || cached_size != points.size() || cached.size() != points.size()) {
+    cached = model::object_like_points(points, model::ground_levels(points, /*reach=*/1));
+    cached_hash = h;
+    cached_size = points.size();
+  }
+  return cached;  // a copy: another thread's scan may replace the entry afterwards
 }
 
 }  // namespace
@@ -126,7 +148,7 @@ void add_context_points(Panel& p, const model::Scene& s, float size_px, const La
 
 void add_object_like_points(Panel& p, const model::Scene& s, float size_px, const LayerStyle& st) {
   if (s.points.empty()) return;
-  const std::vector<char> flags = model::object_like_points(s.points, model::ground_levels(s.points, /*reach=*/1));
+  const std::vector<char> flags = object_like_flags(s.points);
   PointLayer L;
   L.name = "object-like";
   for (size_t k = 0; k < s.points.size(); ++k)

@@ -77,20 +77,28 @@ void InferenceSession::encode(const Scene& scene) {
   m.num_points = scene.points.size();
 }
 
+namespace {
+
+// Applies one change of the PRL configuration to the three copies the session holds (its own,
+// the model's and the PRL head's); the encoded scan's proposals were made with the old values.
+template <class Change>
+void change_prl_config(InferenceSession::Impl& m, Change change) {
+  change(m.cfg);
+  change(m.model->cfg);
+  if (m.model->prl) change(m.model->prl->cfg);
+  m.has_scene = false;
+}
+
+}  // namespace
+
 void InferenceSession::set_seed_min_fg(float p) {
   if (!(p >= 0.0f && p < 1.0f))
     throw std::invalid_argument("seed_min_fg: expected a foreground probability in [0, 1), got " + std::to_string(p));
-  impl_->cfg.seed_min_fg = p;
-  impl_->model->cfg.seed_min_fg = p;
-  if (impl_->model->prl) impl_->model->prl->cfg.seed_min_fg = p;
-  impl_->has_scene = false;  // the proposals of the encoded scan were made with the old gate
+  change_prl_config(*impl_, [p](NetConfig& c) { c.seed_min_fg = p; });
 }
 
 void InferenceSession::set_seed_objectness(bool on) {
-  impl_->cfg.seed_objectness = on;
-  impl_->model->cfg.seed_objectness = on;
-  if (impl_->model->prl) impl_->model->prl->cfg.seed_objectness = on;
-  impl_->has_scene = false;
+  change_prl_config(*impl_, [on](NetConfig& c) { c.seed_objectness = on; });
 }
 
 bool InferenceSession::has_scene() const { return impl_->has_scene; }

@@ -194,6 +194,25 @@ TEST(Builders, ObjectnessLayerDrawsWhatTheGateCallsObjectLike) {
   const viz::PointLayer* l = layer(canvas);
   ASSERT_NE(l, nullptr);
   EXPECT_EQ(l->xy, want);
+  // The flags are computed once per scan and kept; an edited scan (the same object, the same
+  // number of points) is computed again: flatten the half x > 0 onto the lowest point.
+  auto edited = fx.scene;
+  float z0 = edited.points.at(0).z;
+  for (const auto& q : edited.points) z0 = std::min(z0, q.z);
+  for (auto& q : edited.points)
+    if (q.x > 0) q.z = z0;
+  const auto eflags = model::object_like_points(edited.points, model::ground_levels(edited.points, 1));
+  std::vector<viz::Vec2> ewant;
+  for (size_t k = 0; k < eflags.size(); ++k)
+    if (eflags[k]) ewant.push_back({edited.points[k].x, edited.points[k].y});
+  ASSERT_NE(ewant, want) << "the edit changes what is object-like";
+  const viz::Panel edited_canvas = viz::build_bev_canvas({&edited, &fx.qa, &fx.trace}, co);  // kept: layer() points into it
+  const viz::PointLayer* e = layer(edited_canvas);
+  ASSERT_NE(e, nullptr);
+  EXPECT_EQ(e->xy, ewant);
+  const viz::Panel again = viz::build_bev_canvas({&fx.scene, &fx.qa, &fx.trace}, co);
+  ASSERT_NE(layer(again), nullptr);
+  EXPECT_EQ(layer(again)->xy, want) << "and back";
 }
 
 TEST(Builders, ScoresTopKMasksTheRest) {

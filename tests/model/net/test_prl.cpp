@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 
 #include "model/net/prl.h"
 
@@ -104,14 +105,28 @@ TEST(Prl, ForegroundGateRestrictsSeedsNotNeighbourhoods) {
   EXPECT_EQ(paper.seeds[0].item<int64_t>(), 3);
 }
 
-TEST(Prl, HeadGatesSeedsByItsConfig) {
+// A prl_keype head (M = 8, C = 16) and 40 random tokens in a 40 m square, drawn after
+// torch::manual_seed(seed); `change` edits the configuration first.
+struct RandomScan {
+  PrlHead head{nullptr};
+  torch::Tensor F, c;
+};
+
+RandomScan random_scan(uint64_t seed, const std::function<void(model::NetConfig&)>& change = {}) {
   model::NetConfig cfg;
   cfg.variant = model::Variant::prl_keype;
   cfg.M = 8;
-  torch::manual_seed(4);
-  PrlHead head(cfg, 16);
-  auto F = torch::randn({40, 16});
-  auto c = torch::rand({40, 2}) * 40;
+  if (change) change(cfg);
+  torch::manual_seed(seed);
+  RandomScan r;
+  r.head = PrlHead(cfg, 16);
+  r.F = torch::randn({40, 16});
+  r.c = torch::rand({40, 2}) * 40;
+  return r;
+}
+
+TEST(Prl, HeadGatesSeedsByItsConfig) {
+  auto [head, F, c] = random_scan(4);
   auto p_fg = torch::rand({40});
   auto ungated = head->proposals(F, c, p_fg);  // seed_min_fg = 0: p_fg is ignored
   EXPECT_TRUE(torch::equal(ungated.seeds, head->proposals(F, c).seeds));
@@ -142,13 +157,7 @@ TEST(Prl, ObjectnessGateCombinesWithTheForegroundGate) {
 }
 
 TEST(Prl, HeadAppliesTheObjectnessGateOnlyWhenConfigured) {
-  model::NetConfig cfg;
-  cfg.variant = model::Variant::prl_keype;
-  cfg.M = 8;
-  torch::manual_seed(5);
-  PrlHead head(cfg, 16);
-  auto F = torch::randn({40, 16});
-  auto c = torch::rand({40, 2}) * 40;
+  auto [head, F, c] = random_scan(5);
   auto obj = torch::rand({40}) < 0.3;
   auto ungated = head->proposals(F, c, {}, obj);  // seed_objectness = false: obj is ignored
   EXPECT_TRUE(torch::equal(ungated.seeds, head->proposals(F, c).seeds));
@@ -246,20 +255,14 @@ TEST(Prl, KeyPeWithZeroWpEqualsPlainKeys) {
 // weights as f_j), W_c starts at zero (the keys of the model without it), and W_c pi_j is
 // exactly what it adds to k_j.
 TEST(Prl, ClassEvidenceAggregatesLikeFeaturesAndStartsAtZero) {
-  model::NetConfig cfg;
-  cfg.variant = model::Variant::prl_keype;
-  cfg.M = 8;
-  cfg.num_seg_classes = 5;
-  torch::manual_seed(7);
-  PrlHead plain(cfg, 16);
-  cfg.class_evidence = true;
-  torch::manual_seed(7);
-  PrlHead head(cfg, 16);
+  auto [head, F, c] = random_scan(7, [](model::NetConfig& cfg) {
+    cfg.num_seg_classes = 5;
+    cfg.class_evidence = true;
+  });
+  auto plain = random_scan(7, [](model::NetConfig& cfg) { cfg.num_seg_classes = 5; }).head;  // the same weights
   EXPECT_FALSE(plain->W_c) << "no class-evidence tensor without the flag";
   ASSERT_TRUE(head->W_c);
   EXPECT_EQ(head->W_c->weight.abs().sum().item<float>(), 0.0f);
-  auto F = torch::randn({40, 16});
-  auto c = torch::rand({40, 2}) * 40;
   auto cls = torch::softmax(torch::randn({40, 5}), 1);
   auto props = head->proposals(F, c, {}, {}, cls);
   ASSERT_TRUE(props.cls.defined());
