@@ -15,11 +15,22 @@
 #include "model/analysis/prl_ceiling.h"
 #include "model/analysis/query_metrics.h"
 #include "model/analysis/triage_table.h"
+#include "model/record_index.h"
 #include "viz/bev_layers.h"
 
 namespace app {
 
 namespace {
+
+// Where the one question's argmax-alpha proposal landed (model::ArgmaxLanding), as a suffix.
+const char* landing_words(const model::ObjectShares& z) {
+  static constexpr const char* kWords[model::kNumArgmaxLandings] = {
+      ": the target", ": another object of the target's class", ": an object of another class",
+      ": an object of no QA class", ""};
+  for (int k = 0; k < model::kNumArgmaxLandings; ++k)
+    if (z.landing[k]) return kWords[k];
+  return "";
+}
 
 void object_line(const char* role, const std::optional<model::QaObject>& o) {
   if (!o) return;
@@ -86,11 +97,12 @@ void draw_record_summary(AppState& s, bool with_trace) {
   if (!t->proposals.empty() && s.data.scene_token == r->sample_token) {  // zero-shot readout, as `eval` prints it
     model::ObjectShares z;
     model::add_scan_proposals(s.data.scene, *t, z);
-    model::add_question_argmax(s.data.scene, *t, z);
+    model::add_question_argmax(s.data.scene, *r, r->target ? model::find_box(s.data.scene, *r->target) : nullptr, *t, z);
     ImGui::TextWrapped("proposals on objects (box + 0.5 m): %d of %d (%.0f %%)", z.proposals_on_object, z.proposals,
                        100.0 * z.proposal_share());
-    ImGui::TextWrapped("argmax-alpha proposal j=%d: %s", model::argmax_alpha(*t),
-                       z.argmax_on_object ? "on an annotated object" : "on no annotated object");
+    ImGui::TextWrapped("argmax-alpha proposal j=%d: %s%s", model::argmax_alpha(*t),
+                       z.argmax_on_object ? "on an annotated object" : "on no annotated object",
+                       z.landed() ? landing_words(z) : "");
     if (z.tokens > 0)
       ImGui::TextWrapped("point tokens on objects: %d of %d (%.0f %%)", z.tokens_on_object, z.tokens,
                          100.0 * z.token_share());

@@ -74,7 +74,9 @@ void add_object_shares(EvalReport& rep, const Scene& scene, const QaRecord& reco
                        bool first_of_scan) {
   if (trace.proposals.empty()) return;
   if (first_of_scan) add_scan_proposals(scene, trace, rep.object_shares);
-  if (is_coordinate_task(record.task)) add_question_argmax(scene, trace, rep.object_shares);
+  if (is_coordinate_task(record.task))
+    add_question_argmax(scene, record, record.target ? find_box(scene, *record.target) : nullptr, trace,
+                        rep.object_shares);
 }
 
 EvalReport score_traces(const std::vector<Trace>& traces, const std::vector<QaRecord>& records,
@@ -171,6 +173,11 @@ std::string report_to_json(const EvalReport& r) {
     z["proposal_share"] = r.object_shares.proposal_share();
     z["coordinate_questions"] = r.object_shares.questions;
     z["argmax_alpha_share"] = r.object_shares.argmax_share();
+    if (r.object_shares.landed() > 0) {
+      auto& l = z["argmax_landing"];
+      for (int k = 0; k < kNumArgmaxLandings; ++k)
+        l[argmax_landing_name(static_cast<ArgmaxLanding>(k))] = r.object_shares.landing[k];
+    }
     if (r.object_shares.tokens > 0) {
       z["tokens"] = r.object_shares.tokens;
       z["token_share"] = r.object_shares.token_share();
@@ -186,6 +193,7 @@ std::string report_tables(const EvalReport& r) {
   os << "checkpoint " << r.checkpoint << " (" << r.variant << "), split " << r.split << ": " << r.queries
      << " queries on " << r.scans << " scans\n\n";
   if (r.object_shares.proposals > 0) os << "zero-shot readout: " << object_shares_line(r.object_shares) << "\n\n";
+  if (r.object_shares.landed() > 0) os << argmax_landing_line(r.object_shares) << "\n\n";
   os << "| task | n | acc@0.5 m | acc@1 m | acc@2 m | mean error (m) |\n|---|---|---|---|---|---|\n";
   for (Task t : {Task::localization, Task::single_step, Task::multi_step}) {
     const auto& m = r.tasks[static_cast<int>(t)];

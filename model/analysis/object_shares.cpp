@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "model/classes.h"
+
 namespace model {
 
 bool on_annotated_object(const Scene& scene, const Vec2f& xy, double margin) {
@@ -30,11 +32,38 @@ void add_scan_proposals(const Scene& scene, const Trace& trace, ObjectShares& in
   }
 }
 
-void add_question_argmax(const Scene& scene, const Trace& trace, ObjectShares& into) {
+namespace {
+constexpr const char* kLandingNames[kNumArgmaxLandings] = {"target", "same_class", "other_class", "not_qa", "nothing"};
+constexpr double kTargetRadiusNoBox = 2.0;  // m: "the target" where its box is unknown (the P+ rule)
+}  // namespace
+
+const char* argmax_landing_name(ArgmaxLanding l) { return kLandingNames[static_cast<int>(l)]; }
+
+ArgmaxLanding argmax_landing(const Scene& scene, const QaRecord& record, const Box* target_box, const Vec2f& p) {
+  const Box* hit = nullptr;
+  double best = 0;
+  for (const Box& b : scene.boxes) {
+    if (!b.contains_xy(p[0], p[1], kObjectShareMargin)) continue;
+    const double d = std::hypot(p[0] - b.x, p[1] - b.y);
+    if (!hit || d < best) hit = &b, best = d;
+  }
+  if (record.target) {
+    if (target_box ? hit == target_box
+                   : std::hypot(p[0] - record.target->xy[0], p[1] - record.target->xy[1]) <= kTargetRadiusNoBox)
+      return ArgmaxLanding::target;
+  }
+  if (!hit) return ArgmaxLanding::nothing;
+  if (hit->cls == ObjectClass::none) return ArgmaxLanding::not_qa;
+  return record.target && class_name(hit->cls) == record.target->cls ? ArgmaxLanding::same_class : ArgmaxLanding::other_class;
+}
+
+void add_question_argmax(const Scene& scene, const QaRecord& record, const Box* target_box, const Trace& trace,
+                         ObjectShares& into) {
   const int j = argmax_alpha(trace);
   if (j < 0) return;
   ++into.questions;
   into.argmax_on_object += on_annotated_object(scene, trace.proposals[j].p);
+  if (record.target) ++into.landing[static_cast<int>(argmax_landing(scene, record, target_box, trace.proposals[j].p))];
 }
 
 std::string object_shares_line(const ObjectShares& s) {
@@ -46,6 +75,18 @@ std::string object_shares_line(const ObjectShares& s) {
                         100.0 * s.argmax_share());
   if (s.tokens > 0 && n > 0 && n < static_cast<int>(sizeof b))
     std::snprintf(b + n, sizeof b - n, "; point tokens on objects: %.1f %% of %d", 100.0 * s.token_share(), s.tokens);
+  return b;
+}
+
+std::string argmax_landing_line(const ObjectShares& s) {
+  const int n = s.landed();
+  if (n == 0) return {};
+  const int* l = s.landing;
+  char b[400];
+  std::snprintf(b, sizeof b,
+                "argmax-alpha proposal of %d coordinate questions with a target: on the target %d (%.1f %%), on another "
+                "of its class %d, on another QA class %d, on an object of no QA class %d, on no object %d",
+                n, l[0], 100.0 * l[0] / n, l[1], l[2], l[3], l[4]);
   return b;
 }
 

@@ -89,6 +89,8 @@ void add_merge_data_json(const EvalReport& r, ojson& j) {
   z["argmax_on_object"] = r.object_shares.argmax_on_object;
   z["tokens"] = r.object_shares.tokens;
   z["tokens_on_object"] = r.object_shares.tokens_on_object;
+  auto& l = z["argmax_landing"];
+  for (int k = 0; k < kNumArgmaxLandings; ++k) l[argmax_landing_name(static_cast<ArgmaxLanding>(k))] = r.object_shares.landing[k];
 }
 
 void add_shard_timings_json(const EvalReport& r, ojson& j) {
@@ -201,6 +203,13 @@ EvalReport shard_report_from_json(const std::string& text, const std::string& pa
     r.object_shares.tokens = get_int(z, "tokens", path, "merge_data.object_shares.");
     r.object_shares.tokens_on_object = get_int(z, "tokens_on_object", path, "merge_data.object_shares.");
   }
+  // ... nor where the argmax landed: counted as no question with a target.
+  if (z.contains("argmax_landing")) {
+    const auto& l = z["argmax_landing"];
+    for (int k = 0; k < kNumArgmaxLandings; ++k)
+      r.object_shares.landing[k] =
+          get_int(l, argmax_landing_name(static_cast<ArgmaxLanding>(k)), path, "merge_data.object_shares.argmax_landing.");
+  }
   return r;
 }
 
@@ -268,6 +277,7 @@ EvalReport merge_shard_reports(const std::vector<EvalReport>& shards, const std:
     m.object_shares.argmax_on_object += r.object_shares.argmax_on_object;
     m.object_shares.tokens += r.object_shares.tokens;
     m.object_shares.tokens_on_object += r.object_shares.tokens_on_object;
+    for (int k = 0; k < kNumArgmaxLandings; ++k) m.object_shares.landing[k] += r.object_shares.landing[k];
     m.shard_timings.push_back({r.shard_index, n, r.queries, r.scans, r.mean_query_ms, r.mean_encode_ms, r.peak_rss_mb});
   }
   return m;

@@ -96,6 +96,43 @@ TEST(ScoreTraces, TheTargetBoxDecidesPositivesWhereTheScanIsKnown) {
   EXPECT_EQ(with.tasks[0].failures.count(LocFailure::refinement_miss), 1);
 }
 
+// Where each argmax-alpha proposal landed is counted where the scan is known, printed, written
+// to the JSON, and summed over shards by merge-reports.
+TEST(ScoreTraces, ArgmaxLandingIsCountedPrintedAndMerged) {
+  std::vector<QaRecord> recs = {coord_record("a", Task::localization, 10, 0),
+                                coord_record("b", Task::localization, 10, 0)};
+  recs[1].target->annotation_token = "tok-a";  // both name the car at (10, 0)
+  Trace ta = hit_trace("a", 10.2f);            // argmax at (10, 0): the target
+  Trace tb = hit_trace("b", 30);
+  tb.proposals[0].alpha = 0.1f, tb.proposals[1].alpha = 0.9f;  // argmax at (30, 0): a truck
+  Scene sc;
+  sc.sample_token = "s0";
+  Box car, truck;
+  car.token = "tok-a", car.cls = ObjectClass::car, car.x = 10, car.l = 4, car.w = 2;
+  truck.token = "tok-t", truck.cls = ObjectClass::truck, truck.x = 30, truck.l = 8, truck.w = 2.5;
+  sc.boxes = {car, truck};
+  EvalReport rep = score_traces({ta, tb}, recs, {sc}, {}, "t");
+  rep.timing_from_traces = false;  // as eval writes a shard: with its own latency and memory
+  EXPECT_EQ(rep.object_shares.landing[static_cast<int>(ArgmaxLanding::target)], 1);
+  EXPECT_EQ(rep.object_shares.landing[static_cast<int>(ArgmaxLanding::other_class)], 1);
+  EXPECT_NE(report_tables(rep).find("2 coordinate questions with a target: on the target 1 (50.0 %)"), std::string::npos)
+      << report_tables(rep);
+  const auto j = nlohmann::json::parse(report_to_json(rep));
+  EXPECT_EQ(j.at("object_shares").at("argmax_landing").at("other_class").get<int>(), 1);
+  rep.shard_count = 2;
+  std::vector<EvalReport> shards;
+  for (int i = 0; i < 2; ++i) {
+    rep.shard_index = i;
+    nlohmann::ordered_json shard = nlohmann::ordered_json::parse(report_to_json(rep));
+    add_merge_data_json(rep, shard);
+    shards.push_back(shard_report_from_json(shard.dump(), "shard.json"));
+  }
+  const EvalReport merged = merge_shard_reports(shards, {"s0.json", "s1.json"});
+  EXPECT_EQ(merged.object_shares.landing[static_cast<int>(ArgmaxLanding::target)], 2);
+  EXPECT_EQ(merged.object_shares.landing[static_cast<int>(ArgmaxLanding::other_class)], 2);
+  EXPECT_EQ(score_traces({ta, tb}, recs, {}, {}, "t").object_shares.landed(), 0) << "no scan, no landing";
+}
+
 TEST(ScoreTraces, RefusesUnknownAndRepeatedIds) {
   std::vector<QaRecord> recs = {coord_record("a", Task::localization, 10, 0)};
   try {

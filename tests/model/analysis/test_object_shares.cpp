@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include "model/classes.h"
+
 namespace {
 
 model::Scene one_box_scene() {
@@ -44,15 +46,64 @@ TEST(ObjectShares, ScanProposalsAndArgmaxPerQuestion) {
   EXPECT_EQ(sh.proposals_on_object, 2);
   EXPECT_DOUBLE_EQ(sh.proposal_share(), 0.5);
   EXPECT_EQ(model::argmax_alpha(t1), 1);
-  model::add_question_argmax(s, t1, sh);  // argmax at the origin: off
-  model::add_question_argmax(s, t2, sh);  // argmax on the box: on
-  model::add_question_argmax(s, model::Trace{}, sh);  // no proposals: not counted
+  const model::QaRecord no_target;  // a record without a target: no landing counted
+  model::add_question_argmax(s, no_target, nullptr, t1, sh);  // argmax at the origin: off
+  model::add_question_argmax(s, no_target, nullptr, t2, sh);  // argmax on the box: on
+  model::add_question_argmax(s, no_target, nullptr, model::Trace{}, sh);  // no proposals: not counted
   EXPECT_EQ(sh.questions, 2);
   EXPECT_EQ(sh.argmax_on_object, 1);
   const std::string line = model::object_shares_line(sh);
   EXPECT_NE(line.find("50.0 % of 4"), std::string::npos) << line;
   EXPECT_NE(line.find("1 of 2"), std::string::npos) << line;
   EXPECT_EQ(line.find("point tokens"), std::string::npos) << "no tokens in these traces: " << line;
+  EXPECT_EQ(sh.landed(), 0);
+  EXPECT_EQ(model::argmax_landing_line(sh), "");
+}
+
+// Where the argmax lands: the target's box, another car, another QA class, a barrier, nothing;
+// the nearest box centre decides where grown boxes overlap, and without the target's box the
+// 2 m rule says "the target".
+TEST(ObjectShares, ArgmaxLandingNamesWhatTheRetrievedProposalIsOn) {
+  model::Scene s = one_box_scene();  // a barrier at (10, 0)
+  auto box = [&](model::ObjectClass c, double x, double y, const char* token) {
+    model::Box b;
+    b.cls = c;
+    b.category = model::class_name(c);
+    b.x = x, b.y = y, b.l = 4, b.w = 2, b.yaw = 0, b.token = token;
+    s.boxes.push_back(b);
+  };
+  box(model::ObjectClass::car, 0, 10, "target");
+  box(model::ObjectClass::car, 0, 20, "other car");
+  box(model::ObjectClass::truck, 0, 30, "truck");
+  box(model::ObjectClass::pedestrian, 0, 12.4, "pedestrian");  // its grown box overlaps the target's
+  model::QaRecord r;
+  r.task = model::Task::localization;
+  r.target = model::QaObject{"car", {0, 10}, "target"};
+  const model::Box* target = &s.boxes[1];
+  using L = model::ArgmaxLanding;
+  EXPECT_EQ(model::argmax_landing(s, r, target, {0.5f, 10.2f}), L::target);
+  EXPECT_EQ(model::argmax_landing(s, r, target, {0, 11.0f}), L::target) << "nearer the target's centre";
+  EXPECT_EQ(model::argmax_landing(s, r, target, {0, 11.4f}), L::other_class) << "nearer the pedestrian's";
+  EXPECT_EQ(model::argmax_landing(s, r, target, {1, 20}), L::same_class);
+  EXPECT_EQ(model::argmax_landing(s, r, target, {0, 31}), L::other_class);
+  EXPECT_EQ(model::argmax_landing(s, r, target, {10, 0}), L::not_qa);
+  EXPECT_EQ(model::argmax_landing(s, r, target, {-30, -30}), L::nothing);
+  EXPECT_EQ(model::argmax_landing(s, r, nullptr, {1.5f, 11}), L::target) << "no box: within 2 m";
+  EXPECT_EQ(model::argmax_landing(s, r, nullptr, {0, 20}), L::same_class);
+
+  model::ObjectShares sh;
+  for (model::Vec2f p : {model::Vec2f{0, 10}, model::Vec2f{0, 10.5f}, model::Vec2f{0, 20}, model::Vec2f{10, 0},
+                         model::Vec2f{-30, -30}})
+    model::add_question_argmax(s, r, target, trace_with({{p, 0.9f}, {{50, 50}, 0.1f}}), sh);
+  EXPECT_EQ(sh.questions, 5);
+  EXPECT_EQ(sh.landed(), 5);
+  EXPECT_EQ(sh.landing[static_cast<int>(L::target)], 2);
+  EXPECT_EQ(sh.landing[static_cast<int>(L::same_class)], 1);
+  EXPECT_EQ(sh.landing[static_cast<int>(L::not_qa)], 1);
+  EXPECT_EQ(sh.landing[static_cast<int>(L::nothing)], 1);
+  const std::string line = model::argmax_landing_line(sh);
+  EXPECT_NE(line.find("5 coordinate questions with a target: on the target 2 (40.0 %)"), std::string::npos) << line;
+  EXPECT_NE(line.find("on no object 1"), std::string::npos) << line;
 }
 
 TEST(ObjectShares, PointTokensOnObjectsAreCountedOncePerScan) {
