@@ -18,6 +18,7 @@
 #include "model/analysis/ground.h"
 #include "model/analysis/objectness.h"
 #include "viz/bev_layers.h"
+#include "test_support/temp_dir.h"
 
 namespace {
 
@@ -327,7 +328,8 @@ TEST(Png, RoundTripAndErrors) {
   img.width = 3;
   img.height = 2;
   img.rgba = {1, 2, 3, 255, 4, 5, 6, 255, 7, 8, 9, 255, 10, 11, 12, 255, 13, 14, 15, 255, 16, 17, 18, 255};
-  const std::string path = (std::filesystem::temp_directory_path() / "viz_png_test.png").string();
+  const test_support::TempDir tmp("viz_png");
+  const std::string path = tmp.at("image.png");
   viz::write_png(path, img);
   const viz::Image back = viz::read_png(path);
   EXPECT_EQ(back.width, 3);
@@ -338,7 +340,6 @@ TEST(Png, RoundTripAndErrors) {
   std::fclose(f);
   EXPECT_THROW(viz::read_png(path), std::runtime_error);
   EXPECT_THROW(viz::read_png(path + ".missing"), std::runtime_error);
-  std::filesystem::remove(path);
 }
 
 }  // namespace

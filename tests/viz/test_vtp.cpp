@@ -14,12 +14,14 @@
 
 #include "synthetic.h"
 #include "viz/vtp_export.h"
+#include "test_support/temp_dir.h"
 
 namespace {
 
 TEST(Vtp, ArraysRoundTrip) {
   const auto fx = viz_test::make_fixture(3000);
-  const std::string path = (std::filesystem::temp_directory_path() / "test_viz_vtp.vtp").string();
+  const test_support::TempDir tmp("viz_vtp");
+  const std::string path = tmp.at("scan.vtp");
   const viz::VtpStats st = viz::export_vtp(path, fx.scene, &fx.trace);
   EXPECT_EQ(st.scan_points, long(fx.scene.points.size()));
   EXPECT_EQ(st.tokens, long(fx.trace.token_c.size()));
@@ -55,18 +57,17 @@ TEST(Vtp, ArraysRoundTrip) {
   const int i_ref = fx.trace.beta_index[0];
   EXPECT_FLOAT_EQ(float(b->GetTuple1(tok0 + i_ref)), fx.trace.beta[0]);
   EXPECT_FLOAT_EQ(float(b->GetTuple1(vtkIdType(i_ref) * 8)), fx.trace.beta[0]);  // tokens are every 8th point
-  std::filesystem::remove(path);
 }
 
 TEST(Vtp, SceneWithoutTraceHasNanScores) {
   const auto fx = viz_test::make_fixture(500);
-  const std::string path = (std::filesystem::temp_directory_path() / "viz_vtp_test2.vtp").string();
+  const test_support::TempDir tmp("viz_vtp_no_trace");
+  const std::string path = tmp.at("scan.vtp");
   viz::export_vtp(path, fx.scene, nullptr);
   vtkNew<vtkXMLPolyDataReader> r;
   r->SetFileName(path.c_str());
   r->Update();
   EXPECT_TRUE(std::isnan(r->GetOutput()->GetPointData()->GetArray("a_i")->GetTuple1(0)));
-  std::filesystem::remove(path);
 }
 
 TEST(Vtp, UnwritablePathIsAnError) {

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "model/qa_record.h"
+#include "test_support/temp_dir.h"
 
 namespace {
 
@@ -72,8 +73,8 @@ TEST(QaRecord, BadFieldsAreNamed) {
 }
 
 TEST(QaRecord, FileRoundTripIsAtomicAndNamesTheLine) {
-  auto dir = std::filesystem::temp_directory_path() / "sl_qa_record_test";
-  std::filesystem::create_directories(dir);
+  const test_support::TempDir tmp("qa_record");
+  const auto dir = tmp.path();
   auto path = (dir / "qa.jsonl").string();
   std::vector<model::QaRecord> recs = {single_step_record(), single_step_record()};
   recs[1].id = "tok/single_step/1";
@@ -89,7 +90,6 @@ TEST(QaRecord, FileRoundTripIsAtomicAndNamesTheLine) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("qa.jsonl:3"), std::string::npos) << e.what();
   }
-  std::filesystem::remove_all(dir);
 }
 
 namespace {
@@ -127,8 +127,8 @@ TEST(QaRecord, NumbersOutOfRangeAndEmptyQuestionsAreRefusedWithFileAndLine) {
 }
 
 TEST(QaRecord, ADuplicateIdIsRefusedNamingBothLines) {
-  auto dir = std::filesystem::temp_directory_path() / ("sl_qa_dup_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  const test_support::TempDir tmp("qa_dup");
+  const auto dir = tmp.path();
   const auto path = (dir / "qa.jsonl").string();
   const std::string line = model::to_json_line(single_step_record());
   std::ofstream(path) << line << "\n\n" << replaced(line, "single_step/0", "single_step/1") << "\n" << line << "\n";
@@ -141,5 +141,4 @@ TEST(QaRecord, ADuplicateIdIsRefusedNamingBothLines) {
   }
   std::filesystem::create_directories(dir / "folder.jsonl");
   EXPECT_THROW(model::read_qa_jsonl((dir / "folder.jsonl").string()), std::runtime_error);
-  std::filesystem::remove_all(dir);
 }

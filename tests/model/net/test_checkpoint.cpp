@@ -11,14 +11,17 @@
 #include "model/net/inference.h"
 #include "model/net/spatial_lm.h"
 #include "synthetic.h"
+#include "test_support/temp_dir.h"
 
 namespace {
 
 using namespace model::net;
 namespace fs = std::filesystem;
 
+// One folder for the checkpoints of this file, removed at exit.
 std::string tmp_path(const std::string& name) {
-  return (fs::temp_directory_path() / ("sl_net_test_" + std::to_string(::getpid()) + "_" + name)).string();
+  static const test_support::TempDir dir("net_checkpoint");
+  return dir.at(name);
 }
 
 std::string write_model(const std::string& name, const model::NetConfig& cfg) {
@@ -156,7 +159,7 @@ TEST(Inference, EncodesOnceAnswersManyAndNamesUnknownWords) {
   auto t2 = session.answer("What object is at (3.25, -10.50)?", "q2");
   EXPECT_EQ(t1.encoder_ms, t2.encoder_ms);
   EXPECT_EQ(t1.qa_id, "q1");
-  EXPECT_EQ(t1.model, "sl_net_test_" + std::to_string(::getpid()) + "_inf.ckpt");
+  EXPECT_EQ(t1.model, "inf.ckpt") << "the checkpoint's file name";
   EXPECT_FALSE(t1.token_c.empty());
   EXPECT_EQ(t1.token_a.size(), t1.token_c.size());
   ASSERT_TRUE(t1.prl);
