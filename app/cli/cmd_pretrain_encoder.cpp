@@ -25,7 +25,7 @@ std::vector<OptionDef> pretrain_options() {
           opt::max_steps,
           opt::time_budget,
           opt::threads.with_help("worker threads (default 2)"),
-          switch_option("turn", "turn each step's scan by a random yaw and mirror it half the time, so the\n"
+          switch_option("turn", "turn each step's scan by a random yaw and mirror it half the time, so the "
                                 "segmentation head cannot learn where the simulator puts objects"),
           opt::log,
           opt::version,
