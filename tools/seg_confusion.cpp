@@ -7,6 +7,8 @@
 //
 //   sl_seg_confusion DATAROOT CHECKPOINT [SPLIT [MAX_SCANS]]   (SPLIT: val | train | all)
 //
+// CHECKPOINT: a trained model or an encoder of `spatiallidar pretrain-encoder`.
+//
 // Prints a Markdown table: one row per box class (and "other" for tokens in no box), the share
 // of its tokens by the head's class, and the token count.
 #include <cstdio>
@@ -72,7 +74,9 @@ int main(int argc, char** argv) {
     const auto ck = model::net::read_checkpoint(argv[2]);
     model::Tokenizer tok;
     model::net::SpatialLm m(ck.config, tok);
-    model::net::load_tensors(*m, ck, argv[2]);
+    // A trained model, or an encoder checkpoint of pretrain-encoder (its tensors are the model's
+    // "encoder." ones).
+    model::net::load_tensors(*m, ck, argv[2], ck.kind == "encoder" ? "encoder." : "");
     m->eval();
     torch::NoGradGuard no_grad;
     model::LoadOptions lo;

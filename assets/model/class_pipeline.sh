@@ -8,7 +8,9 @@
 #   STEPS        LM optimiser steps of each arm (the total, also when resuming)
 #   TIME_BUDGET  each arm's safety stop (s)
 #   ARM          class | control | both (default both, one after the other); two processes with
-#                ARM=class and ARM=control and THREADS=1 run the arms side by side
+#                ARM=class and ARM=control and THREADS=1 run the arms side by side. ARM=more
+#                continues the class arm's model (WORK/class.export.ckpt) for STEPS more steps
+#                with the same config, as class_more
 #   THREADS      threads per arm (default 2)
 #   REAL         a real nuScenes dataroot with qa_all_valid.jsonl, evaluated zero-shot (optional)
 # Stages as in train_pipeline.sh: a finished one leaves WORK/stages/<name>.done (its command
@@ -29,13 +31,17 @@ mkdir -p "$WORK/stages"
 . "$(dirname "$0")/pipeline_lib.sh"
 
 data_stages
-if [ "$ARM" != control ]; then
+if [ "$ARM" = class ] || [ "$ARM" = both ]; then
   # class_config.json = objectness_config.json (the shipped model's) + class_evidence.
   lm_stage class assets/model/class_config.json "$WORK/class_init.ckpt"
   eval_stage class
 fi
-if [ "$ARM" != class ]; then
+if [ "$ARM" = control ] || [ "$ARM" = both ]; then
   # The control: the same steps from the same model with its own config.
   lm_stage class_control assets/model/objectness_config.json "$WORK/class_init.ckpt"
   eval_stage class_control
+fi
+if [ "$ARM" = more ]; then
+  lm_stage class_more assets/model/class_config.json "$WORK/class.export.ckpt"
+  eval_stage class_more
 fi
