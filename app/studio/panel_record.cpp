@@ -25,10 +25,11 @@ namespace {
 // Where the one question's argmax-alpha proposal landed (model::ArgmaxLanding), as a suffix.
 const char* landing_words(const model::ObjectShares& z) {
   static constexpr const char* kWords[model::kNumArgmaxLandings] = {
-      ": the target", ": another object of the target's class", ": an object of another class",
+      ": the target", ": the reference or intermediate the question names", ": another object of the target's class",
+      ": an object of another class",
       ": an object of no QA class", ""};
   for (int k = 0; k < model::kNumArgmaxLandings; ++k)
-    if (z.landing[k]) return kWords[k];
+    if (z.landed(static_cast<model::ArgmaxLanding>(k))) return kWords[k];
   return "";
 }
 

@@ -173,10 +173,18 @@ std::string report_to_json(const EvalReport& r) {
     z["proposal_share"] = r.object_shares.proposal_share();
     z["coordinate_questions"] = r.object_shares.questions;
     z["argmax_alpha_share"] = r.object_shares.argmax_share();
-    if (r.object_shares.landed() > 0) {
+    if (r.object_shares.landed() > 0) {  // per task with questions, then over all of them
       auto& l = z["argmax_landing"];
+      for (int t = 0; t < kNumTasks; ++t) {
+        int n = 0;
+        for (int v : r.object_shares.landing[t]) n += v;
+        if (n == 0) continue;
+        for (int k = 0; k < kNumArgmaxLandings; ++k)
+          l[task_name(static_cast<Task>(t))][argmax_landing_name(static_cast<ArgmaxLanding>(k))] =
+              r.object_shares.landing[t][k];
+      }
       for (int k = 0; k < kNumArgmaxLandings; ++k)
-        l[argmax_landing_name(static_cast<ArgmaxLanding>(k))] = r.object_shares.landing[k];
+        l["all"][argmax_landing_name(static_cast<ArgmaxLanding>(k))] = r.object_shares.landed(static_cast<ArgmaxLanding>(k));
     }
     if (r.object_shares.tokens > 0) {
       z["tokens"] = r.object_shares.tokens;
@@ -193,7 +201,7 @@ std::string report_tables(const EvalReport& r) {
   os << "checkpoint " << r.checkpoint << " (" << r.variant << "), split " << r.split << ": " << r.queries
      << " queries on " << r.scans << " scans\n\n";
   if (r.object_shares.proposals > 0) os << "zero-shot readout: " << object_shares_line(r.object_shares) << "\n\n";
-  if (r.object_shares.landed() > 0) os << argmax_landing_line(r.object_shares) << "\n\n";
+  if (r.object_shares.landed() > 0) os << argmax_landing_table(r.object_shares) << "\n";
   os << "| task | n | acc@0.5 m | acc@1 m | acc@2 m | mean error (m) |\n|---|---|---|---|---|---|\n";
   for (Task t : {Task::localization, Task::single_step, Task::multi_step}) {
     const auto& m = r.tasks[static_cast<int>(t)];

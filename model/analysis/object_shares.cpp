@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
 
 #include "model/classes.h"
 
@@ -33,7 +34,15 @@ void add_scan_proposals(const Scene& scene, const Trace& trace, ObjectShares& in
 }
 
 namespace {
-constexpr const char* kLandingNames[kNumArgmaxLandings] = {"target", "same_class", "other_class", "not_qa", "nothing"};
+constexpr const char* kLandingNames[kNumArgmaxLandings] = {"target",      "named",  "same_class",
+                                                            "other_class", "not_qa", "nothing"};
+
+// Is `hit` (or, without a box, the point p) the object `o` names?
+bool is_object(const std::optional<QaObject>& o, const Box* hit, const Vec2f& p) {
+  if (!o) return false;
+  if (hit) return !o->annotation_token.empty() && hit->token == o->annotation_token;
+  return std::hypot(p[0] - o->xy[0], p[1] - o->xy[1]) <= 2.0;
+}
 constexpr double kTargetRadiusNoBox = 2.0;  // m: "the target" where its box is unknown (the P+ rule)
 }  // namespace
 
@@ -52,6 +61,7 @@ ArgmaxLanding argmax_landing(const Scene& scene, const QaRecord& record, const B
                    : std::hypot(p[0] - record.target->xy[0], p[1] - record.target->xy[1]) <= kTargetRadiusNoBox)
       return ArgmaxLanding::target;
   }
+  if (is_object(record.reference, hit, p) || is_object(record.intermediate, hit, p)) return ArgmaxLanding::named;
   if (!hit) return ArgmaxLanding::nothing;
   if (hit->cls == ObjectClass::none) return ArgmaxLanding::not_qa;
   return record.target && class_name(hit->cls) == record.target->cls ? ArgmaxLanding::same_class : ArgmaxLanding::other_class;
@@ -63,7 +73,9 @@ void add_question_argmax(const Scene& scene, const QaRecord& record, const Box* 
   if (j < 0) return;
   ++into.questions;
   into.argmax_on_object += on_annotated_object(scene, trace.proposals[j].p);
-  if (record.target) ++into.landing[static_cast<int>(argmax_landing(scene, record, target_box, trace.proposals[j].p))];
+  if (record.target)
+    ++into.landing[static_cast<int>(record.task)]
+                  [static_cast<int>(argmax_landing(scene, record, target_box, trace.proposals[j].p))];
 }
 
 std::string object_shares_line(const ObjectShares& s) {
@@ -78,16 +90,31 @@ std::string object_shares_line(const ObjectShares& s) {
   return b;
 }
 
-std::string argmax_landing_line(const ObjectShares& s) {
-  const int n = s.landed();
-  if (n == 0) return {};
-  const int* l = s.landing;
-  char b[400];
-  std::snprintf(b, sizeof b,
-                "argmax-alpha proposal of %d coordinate questions with a target: on the target %d (%.1f %%), on another "
-                "of its class %d, on another QA class %d, on an object of no QA class %d, on no object %d",
-                n, l[0], 100.0 * l[0] / n, l[1], l[2], l[3], l[4]);
-  return b;
+std::string argmax_landing_table(const ObjectShares& s) {
+  if (s.landed() == 0) return {};
+  std::string out =
+      "| where the argmax-alpha proposal lands | n | on the target | on the reference or intermediate | on another "
+      "of its class | on another QA class | on an object of no QA class | on no object |\n"
+      "|---|---|---|---|---|---|---|---|\n";
+  auto row = [&out](const std::string& name, const int (&l)[kNumArgmaxLandings]) {
+    int n = 0;
+    for (int v : l) n += v;
+    if (n == 0) return;
+    char b[64];
+    out += "| " + name + " | " + std::to_string(n) + " |";
+    for (int v : l) {
+      std::snprintf(b, sizeof b, " %.1f %% |", 100.0 * v / n);
+      out += b;
+    }
+    out += "\n";
+  };
+  int all[kNumArgmaxLandings] = {};
+  for (int t = 0; t < kNumTasks; ++t) {
+    row(task_name(static_cast<Task>(t)), s.landing[t]);
+    for (int k = 0; k < kNumArgmaxLandings; ++k) all[k] += s.landing[t][k];
+  }
+  row("all", all);
+  return out;
 }
 
 }  // namespace model

@@ -24,12 +24,14 @@ int argmax_alpha(const Trace& trace);
 // holds its centre, the one with the nearest centre where several do.
 enum class ArgmaxLanding {
   target,       // the target's own box (the target within 2.0 m where its box is unknown)
+  named,        // the reference or intermediate object the question names (relational tasks):
+                // the model stopped on a hop instead of going on to the target
   same_class,   // another object of the target's class (e.g. a farther car for "closest car")
   other_class,  // an object of another of the 8 QA classes: a class confusion
   not_qa,       // an annotated object of no QA class (barrier, traffic cone, ...)
   nothing,      // no annotated object
 };
-constexpr int kNumArgmaxLandings = 5;
+constexpr int kNumArgmaxLandings = 6;
 const char* argmax_landing_name(ArgmaxLanding l);  // "target", "same_class", ...
 
 // `target_box` is the scene box of the record's target, or null where unknown.
@@ -39,11 +41,16 @@ struct ObjectShares {
   int tokens = 0, tokens_on_object = 0;        // over scans: the point tokens the LM and PRL see
   int proposals = 0, proposals_on_object = 0;  // over scans: every proposal of one trace per scan
   int questions = 0, argmax_on_object = 0;     // coordinate questions with proposals
-  // Of those questions with a target, by ArgmaxLanding (index = the enum's value).
-  int landing[kNumArgmaxLandings] = {};
+  // Of those questions with a target, by task and ArgmaxLanding (indices: the enums' values).
+  int landing[kNumTasks][kNumArgmaxLandings] = {};
+  int landed(ArgmaxLanding l) const {  // over every task
+    int n = 0;
+    for (const auto& t : landing) n += t[static_cast<int>(l)];
+    return n;
+  }
   int landed() const {
     int n = 0;
-    for (int v : landing) n += v;
+    for (int k = 0; k < kNumArgmaxLandings; ++k) n += landed(static_cast<ArgmaxLanding>(k));
     return n;
   }
   double token_share() const { return tokens ? double(tokens_on_object) / tokens : 0.0; }
@@ -63,9 +70,9 @@ void add_question_argmax(const Scene& scene, const QaRecord& record, const Box* 
 // "proposals on annotated objects (box + 0.5 m): 21.0 % of 96; argmax-alpha proposal on an
 // object: 3 of 9 coordinate questions (33.3 %); point tokens on objects: 18.0 % of 384"
 std::string object_shares_line(const ObjectShares& s);
-// "argmax-alpha proposal of 9 coordinate questions with a target: on the target 3 (33.3 %),
-// on another of its class 1, on another QA class 2, on an object of no QA class 1, on no
-// object 2"; empty when no question had a target.
-std::string argmax_landing_line(const ObjectShares& s);
+// Where the argmax-alpha proposals landed, as a Markdown table: a row per coordinate task with
+// questions, then all of them, each with its count and the share of each ArgmaxLanding; empty
+// when no question had a target.
+std::string argmax_landing_table(const ObjectShares& s);
 
 }  // namespace model

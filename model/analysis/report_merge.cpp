@@ -89,8 +89,10 @@ void add_merge_data_json(const EvalReport& r, ojson& j) {
   z["argmax_on_object"] = r.object_shares.argmax_on_object;
   z["tokens"] = r.object_shares.tokens;
   z["tokens_on_object"] = r.object_shares.tokens_on_object;
-  auto& l = z["argmax_landing"];
-  for (int k = 0; k < kNumArgmaxLandings; ++k) l[argmax_landing_name(static_cast<ArgmaxLanding>(k))] = r.object_shares.landing[k];
+  auto& l = z["argmax_landing"];  // every task, so that a shard without some task still merges
+  for (int t = 0; t < kNumTasks; ++t)
+    for (int k = 0; k < kNumArgmaxLandings; ++k)
+      l[task_name(static_cast<Task>(t))][argmax_landing_name(static_cast<ArgmaxLanding>(k))] = r.object_shares.landing[t][k];
 }
 
 void add_shard_timings_json(const EvalReport& r, ojson& j) {
@@ -205,10 +207,13 @@ EvalReport shard_report_from_json(const std::string& text, const std::string& pa
   }
   // ... nor where the argmax landed: counted as no question with a target.
   if (z.contains("argmax_landing")) {
-    const auto& l = z["argmax_landing"];
-    for (int k = 0; k < kNumArgmaxLandings; ++k)
-      r.object_shares.landing[k] =
-          get_int(l, argmax_landing_name(static_cast<ArgmaxLanding>(k)), path, "merge_data.object_shares.argmax_landing.");
+    for (int t = 0; t < kNumTasks; ++t) {
+      const char* task = task_name(static_cast<Task>(t));
+      const std::string where = std::string("merge_data.object_shares.argmax_landing.") + task + ".";
+      const auto& l = need(z.at("argmax_landing"), task, path, "merge_data.object_shares.argmax_landing.");
+      for (int k = 0; k < kNumArgmaxLandings; ++k)
+        r.object_shares.landing[t][k] = get_int(l, argmax_landing_name(static_cast<ArgmaxLanding>(k)), path, where);
+    }
   }
   return r;
 }
@@ -277,7 +282,8 @@ EvalReport merge_shard_reports(const std::vector<EvalReport>& shards, const std:
     m.object_shares.argmax_on_object += r.object_shares.argmax_on_object;
     m.object_shares.tokens += r.object_shares.tokens;
     m.object_shares.tokens_on_object += r.object_shares.tokens_on_object;
-    for (int k = 0; k < kNumArgmaxLandings; ++k) m.object_shares.landing[k] += r.object_shares.landing[k];
+    for (int t = 0; t < kNumTasks; ++t)
+      for (int k = 0; k < kNumArgmaxLandings; ++k) m.object_shares.landing[t][k] += r.object_shares.landing[t][k];
     m.shard_timings.push_back({r.shard_index, n, r.queries, r.scans, r.mean_query_ms, r.mean_encode_ms, r.peak_rss_mb});
   }
   return m;

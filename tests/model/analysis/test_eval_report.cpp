@@ -113,12 +113,13 @@ TEST(ScoreTraces, ArgmaxLandingIsCountedPrintedAndMerged) {
   sc.boxes = {car, truck};
   EvalReport rep = score_traces({ta, tb}, recs, {sc}, {}, "t");
   rep.timing_from_traces = false;  // as eval writes a shard: with its own latency and memory
-  EXPECT_EQ(rep.object_shares.landing[static_cast<int>(ArgmaxLanding::target)], 1);
-  EXPECT_EQ(rep.object_shares.landing[static_cast<int>(ArgmaxLanding::other_class)], 1);
-  EXPECT_NE(report_tables(rep).find("2 coordinate questions with a target: on the target 1 (50.0 %)"), std::string::npos)
+  EXPECT_EQ(rep.object_shares.landed(ArgmaxLanding::target), 1);
+  EXPECT_EQ(rep.object_shares.landed(ArgmaxLanding::other_class), 1);
+  EXPECT_NE(report_tables(rep).find("| localization | 2 | 50.0 % | 0.0 % | 0.0 % | 50.0 % |"), std::string::npos)
       << report_tables(rep);
   const auto j = nlohmann::json::parse(report_to_json(rep));
-  EXPECT_EQ(j.at("object_shares").at("argmax_landing").at("other_class").get<int>(), 1);
+  EXPECT_EQ(j.at("object_shares").at("argmax_landing").at("localization").at("other_class").get<int>(), 1);
+  EXPECT_EQ(j.at("object_shares").at("argmax_landing").at("all").at("target").get<int>(), 1);
   rep.shard_count = 2;
   std::vector<EvalReport> shards;
   for (int i = 0; i < 2; ++i) {
@@ -128,8 +129,8 @@ TEST(ScoreTraces, ArgmaxLandingIsCountedPrintedAndMerged) {
     shards.push_back(shard_report_from_json(shard.dump(), "shard.json"));
   }
   const EvalReport merged = merge_shard_reports(shards, {"s0.json", "s1.json"});
-  EXPECT_EQ(merged.object_shares.landing[static_cast<int>(ArgmaxLanding::target)], 2);
-  EXPECT_EQ(merged.object_shares.landing[static_cast<int>(ArgmaxLanding::other_class)], 2);
+  EXPECT_EQ(merged.object_shares.landed(ArgmaxLanding::target), 2);
+  EXPECT_EQ(merged.object_shares.landing[static_cast<int>(Task::localization)][static_cast<int>(ArgmaxLanding::other_class)], 2);
   EXPECT_EQ(score_traces({ta, tb}, recs, {}, {}, "t").object_shares.landed(), 0) << "no scan, no landing";
 }
 

@@ -57,7 +57,7 @@ TEST(ObjectShares, ScanProposalsAndArgmaxPerQuestion) {
   EXPECT_NE(line.find("1 of 2"), std::string::npos) << line;
   EXPECT_EQ(line.find("point tokens"), std::string::npos) << "no tokens in these traces: " << line;
   EXPECT_EQ(sh.landed(), 0);
-  EXPECT_EQ(model::argmax_landing_line(sh), "");
+  EXPECT_EQ(model::argmax_landing_table(sh), "");
 }
 
 // Where the argmax lands: the target's box, another car, another QA class, a barrier, nothing;
@@ -90,6 +90,15 @@ TEST(ObjectShares, ArgmaxLandingNamesWhatTheRetrievedProposalIsOn) {
   EXPECT_EQ(model::argmax_landing(s, r, target, {-30, -30}), L::nothing);
   EXPECT_EQ(model::argmax_landing(s, r, nullptr, {1.5f, 11}), L::target) << "no box: within 2 m";
   EXPECT_EQ(model::argmax_landing(s, r, nullptr, {0, 20}), L::same_class);
+  // A relational question: the reference it names (the pedestrian) is "named", before its class.
+  model::QaRecord rel = r;
+  rel.task = model::Task::single_step;
+  rel.reference = model::QaObject{"pedestrian", {0, 12.4}, "pedestrian"};
+  EXPECT_EQ(model::argmax_landing(s, rel, target, {0, 11.4f}), L::named);
+  EXPECT_EQ(model::argmax_landing(s, rel, target, {0, 31}), L::other_class) << "the truck is named by nobody";
+  rel.intermediate = model::QaObject{"truck", {0, 30}, "truck"};
+  EXPECT_EQ(model::argmax_landing(s, rel, target, {0, 31}), L::named);
+  EXPECT_EQ(model::argmax_landing(s, rel, nullptr, {0, 11.5f}), L::target) << "no boxes: the target's 2 m first";
 
   model::ObjectShares sh;
   for (model::Vec2f p : {model::Vec2f{0, 10}, model::Vec2f{0, 10.5f}, model::Vec2f{0, 20}, model::Vec2f{10, 0},
@@ -97,13 +106,22 @@ TEST(ObjectShares, ArgmaxLandingNamesWhatTheRetrievedProposalIsOn) {
     model::add_question_argmax(s, r, target, trace_with({{p, 0.9f}, {{50, 50}, 0.1f}}), sh);
   EXPECT_EQ(sh.questions, 5);
   EXPECT_EQ(sh.landed(), 5);
-  EXPECT_EQ(sh.landing[static_cast<int>(L::target)], 2);
-  EXPECT_EQ(sh.landing[static_cast<int>(L::same_class)], 1);
-  EXPECT_EQ(sh.landing[static_cast<int>(L::not_qa)], 1);
-  EXPECT_EQ(sh.landing[static_cast<int>(L::nothing)], 1);
-  const std::string line = model::argmax_landing_line(sh);
-  EXPECT_NE(line.find("5 coordinate questions with a target: on the target 2 (40.0 %)"), std::string::npos) << line;
-  EXPECT_NE(line.find("on no object 1"), std::string::npos) << line;
+  const int* loc = sh.landing[static_cast<int>(model::Task::localization)];
+  EXPECT_EQ(loc[static_cast<int>(L::target)], 2);
+  EXPECT_EQ(loc[static_cast<int>(L::same_class)], 1);
+  EXPECT_EQ(loc[static_cast<int>(L::not_qa)], 1);
+  EXPECT_EQ(loc[static_cast<int>(L::nothing)], 1);
+  r.task = model::Task::single_step;  // a second task gets its own row
+  model::add_question_argmax(s, r, target, trace_with({{{0, 31}, 0.9f}}), sh);
+  EXPECT_EQ(sh.landing[static_cast<int>(model::Task::single_step)][static_cast<int>(L::other_class)], 1);
+  EXPECT_EQ(sh.landed(L::target), 2);
+  EXPECT_EQ(sh.landed(), 6);
+  const std::string table = model::argmax_landing_table(sh);
+  EXPECT_NE(table.find("| localization | 5 | 40.0 % | 0.0 % | 20.0 % | 0.0 % | 20.0 % | 20.0 % |"), std::string::npos)
+      << table;
+  EXPECT_NE(table.find("| single_step | 1 | 0.0 % | 0.0 % | 0.0 % | 100.0 % | 0.0 % | 0.0 % |"), std::string::npos) << table;
+  EXPECT_NE(table.find("| all | 6 | 33.3 % |"), std::string::npos) << table;
+  EXPECT_EQ(table.find("multi_step"), std::string::npos) << "no row for a task without questions";
 }
 
 TEST(ObjectShares, PointTokensOnObjectsAreCountedOncePerScan) {
