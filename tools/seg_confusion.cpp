@@ -20,6 +20,7 @@
 #include "model/dataset.h"
 #include "model/net/checkpoint.h"
 #include "model/net/spatial_lm.h"
+#include "model/sim/sim_world.h"
 
 namespace {
 
@@ -28,35 +29,24 @@ constexpr const char* kGroupNames[kGroups] = {"pedestrian", "bicycle", "bus",   
                                               "motorcycle", "trailer", "truck",   "barrier",      "traffic_cone",
                                               "other"};
 
-// nuScenes lidarseg category index -> group (model/sim/sim_world.h: lidarseg_category_names).
-int group_of_lidarseg(int64_t k) {
-  switch (k) {
-    case 2: case 3: case 4: case 6: return 0;  // adult, child, construction worker, police officer
-    case 14: return 1;
-    case 15: case 16: return 2;                // bus.bendy, bus.rigid
-    case 17: return 3;
-    case 18: return 4;
-    case 21: return 5;
-    case 22: return 6;
-    case 23: return 7;
-    case 9: return 8;
-    case 12: return 9;
-    default: return 10;
+// A nuScenes category name -> group: its QA class, barrier, traffic cone or other.
+int group_of_category(const std::string& category) {
+  const model::ObjectClass c = model::class_from_nuscenes_category(category);
+  if (c != model::ObjectClass::none) {
+    const std::string n(model::class_name(c));
+    for (int g = 0; g < 8; ++g)
+      if (n == kGroupNames[g]) return g;
   }
-}
-
-int group_of_class(model::ObjectClass c) {
-  const std::string n(model::class_name(c));
-  for (int g = 0; g < 8; ++g)
-    if (n == kGroupNames[g]) return g;
+  if (category == "movable_object.barrier") return 8;
+  if (category == "movable_object.trafficcone") return 9;
   return 10;
 }
 
-int group_of_box(const model::Box& b) {
-  if (b.cls != model::ObjectClass::none) return group_of_class(b.cls);
-  if (b.category.find("barrier") != std::string::npos) return 8;
-  if (b.category.find("trafficcone") != std::string::npos) return 9;
-  return 10;
+// The lidarseg category index the head predicts -> group (the simulator writes the
+// nuScenes-lidarseg list, model/sim/sim_world.h).
+int group_of_lidarseg(int64_t k) {
+  const auto& names = model::lidarseg_category_names();
+  return k >= 0 && k < static_cast<int64_t>(names.size()) ? group_of_category(names[k]) : 10;
 }
 
 }  // namespace
@@ -102,7 +92,7 @@ int main(int argc, char** argv) {
         int row = 10;
         for (const auto& b : s.boxes)
           if (b.contains_xy(ca[k][0], ca[k][1])) {
-            row = group_of_box(b);
+            row = group_of_category(b.category);
             break;
           }
         ++counts[row][group_of_lidarseg(ha[k])];
