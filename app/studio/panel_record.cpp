@@ -22,15 +22,12 @@ namespace app {
 
 namespace {
 
-// Where the one question's argmax-alpha proposal landed (model::ArgmaxLanding), as a suffix.
-const char* landing_words(const model::ObjectShares& z) {
+// Where the question's argmax-alpha proposal landed, as a suffix of the panel's argmax line.
+const char* landing_words(model::ArgmaxLanding l) {
   static constexpr const char* kWords[model::kNumArgmaxLandings] = {
       ": the target", ": the reference or intermediate the question names", ": another object of the target's class",
-      ": an object of another class",
-      ": an object of no QA class", ""};
-  for (int k = 0; k < model::kNumArgmaxLandings; ++k)
-    if (z.landed(static_cast<model::ArgmaxLanding>(k))) return kWords[k];
-  return "";
+      ": an object of another class", ": an object of no QA class", ""};
+  return kWords[static_cast<int>(l)];
 }
 
 void object_line(const char* role, const std::optional<model::QaObject>& o) {
@@ -98,12 +95,16 @@ void draw_record_summary(AppState& s, bool with_trace) {
   if (!t->proposals.empty() && s.data.scene_token == r->sample_token) {  // zero-shot readout, as `eval` prints it
     model::ObjectShares z;
     model::add_scan_proposals(s.data.scene, *t, z);
-    model::add_question_argmax(s.data.scene, *r, r->target ? model::find_box(s.data.scene, *r->target) : nullptr, *t, z);
+    const model::Box* target_box = r->target ? model::find_box(s.data.scene, *r->target) : nullptr;
+    model::add_question_argmax(s.data.scene, *r, target_box, *t, z);
     ImGui::TextWrapped("proposals on objects (box + 0.5 m): %d of %d (%.0f %%)", z.proposals_on_object, z.proposals,
                        100.0 * z.proposal_share());
-    ImGui::TextWrapped("argmax-alpha proposal j=%d: %s%s", model::argmax_alpha(*t),
-                       z.argmax_on_object ? "on an annotated object" : "on no annotated object",
-                       z.landed() ? landing_words(z) : "");
+    const int j = model::argmax_alpha(*t);
+    const char* landing = "";
+    if (j >= 0 && r->target)
+      landing = landing_words(model::argmax_landing(s.data.scene, *r, target_box, t->proposals[j].p));
+    ImGui::TextWrapped("argmax-alpha proposal j=%d: %s%s", j,
+                       z.argmax_on_object ? "on an annotated object" : "on no annotated object", landing);
     if (z.tokens > 0)
       ImGui::TextWrapped("point tokens on objects: %d of %d (%.0f %%)", z.tokens_on_object, z.tokens,
                          100.0 * z.token_share());

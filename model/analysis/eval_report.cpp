@@ -176,9 +176,7 @@ std::string report_to_json(const EvalReport& r) {
     if (r.object_shares.landed() > 0) {  // per task with questions, then over all of them
       auto& l = z["argmax_landing"];
       for (int t = 0; t < kNumTasks; ++t) {
-        int n = 0;
-        for (int v : r.object_shares.landing[t]) n += v;
-        if (n == 0) continue;
+        if (r.object_shares.landed(static_cast<Task>(t)) == 0) continue;
         for (int k = 0; k < kNumArgmaxLandings; ++k)
           l[task_name(static_cast<Task>(t))][argmax_landing_name(static_cast<ArgmaxLanding>(k))] =
               r.object_shares.landing[t][k];

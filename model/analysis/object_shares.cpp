@@ -96,9 +96,7 @@ std::string argmax_landing_table(const ObjectShares& s) {
       "| where the argmax-alpha proposal lands | n | on the target | on the reference or intermediate | on another "
       "of its class | on another QA class | on an object of no QA class | on no object |\n"
       "|---|---|---|---|---|---|---|---|\n";
-  auto row = [&out](const std::string& name, const int (&l)[kNumArgmaxLandings]) {
-    int n = 0;
-    for (int v : l) n += v;
+  auto row = [&out](const std::string& name, const int (&l)[kNumArgmaxLandings], int n) {
     if (n == 0) return;
     char b[64];
     out += "| " + name + " | " + std::to_string(n) + " |";
@@ -109,11 +107,9 @@ std::string argmax_landing_table(const ObjectShares& s) {
     out += "\n";
   };
   int all[kNumArgmaxLandings] = {};
-  for (int t = 0; t < kNumTasks; ++t) {
-    row(task_name(static_cast<Task>(t)), s.landing[t]);
-    for (int k = 0; k < kNumArgmaxLandings; ++k) all[k] += s.landing[t][k];
-  }
-  row("all", all);
+  for (int k = 0; k < kNumArgmaxLandings; ++k) all[k] = s.landed(static_cast<ArgmaxLanding>(k));
+  for (int t = 0; t < kNumTasks; ++t) row(task_name(static_cast<Task>(t)), s.landing[t], s.landed(static_cast<Task>(t)));
+  row("all", all, s.landed());
   return out;
 }
 

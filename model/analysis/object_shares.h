@@ -48,9 +48,14 @@ struct ObjectShares {
     for (const auto& t : landing) n += t[static_cast<int>(l)];
     return n;
   }
+  int landed(Task t) const {  // every landing of one task
+    int n = 0;
+    for (int v : landing[static_cast<int>(t)]) n += v;
+    return n;
+  }
   int landed() const {
     int n = 0;
-    for (int k = 0; k < kNumArgmaxLandings; ++k) n += landed(static_cast<ArgmaxLanding>(k));
+    for (int t = 0; t < kNumTasks; ++t) n += landed(static_cast<Task>(t));
     return n;
   }
   double token_share() const { return tokens ? double(tokens_on_object) / tokens : 0.0; }
