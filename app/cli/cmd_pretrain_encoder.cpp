@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "app/cli/args.h"
+#include "app/cli/augment_option.h"
 #include "app/cli/commands.h"
 #include "app/cli/dataset_args.h"
 #include "model/dataset.h"
@@ -27,6 +28,8 @@ std::vector<OptionDef> pretrain_options() {
           opt::threads.with_help("worker threads (default 2)"),
           switch_option("turn", "turn each step's scan by a random yaw and mirror it half the time, so the "
                                 "segmentation head cannot learn where the simulator puts objects"),
+          augment_option("the labels of dropped points are dropped with them"),
+          path_option("init", "FILE", "an encoder checkpoint to continue from (same input config)"),
           opt::log,
           opt::version,
           opt::quiet};
@@ -51,12 +54,16 @@ int cmd_pretrain_encoder(int argc, char** argv) {
   opt.time_budget_s = a.get_double("time-budget", 0);
   opt.threads = static_cast<int>(a.get_int("threads", 2));
   opt.turn = a.has("turn");
+  opt.init = a.get("init", "");
+  opt.augment = augment_from(a);
   opt.quiet = a.has("quiet");
   model::LoadOptions lo;
   lo.dataroot = a.required("dataroot");
   lo.version = a.get("version", "");
   auto ds = model::load_dataset(lo);
-  model::check_outputs({opt.out, opt.log_path.empty() ? opt.out + ".log" : opt.log_path}, model::dataset_inputs(ds));
+  auto inputs = model::dataset_inputs(ds);
+  if (!opt.init.empty()) inputs.push_back(opt.init);
+  model::check_outputs({opt.out, opt.log_path.empty() ? opt.out + ".log" : opt.log_path}, inputs);
   const std::string split = a.get("split", "train");
   std::vector<model::Scene> scenes;
   for (auto& s : ds.keyframes)

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "app/cli/args.h"
+#include "app/cli/augment_option.h"
 #include "app/cli/commands.h"
 #include "app/cli/dataset_args.h"
 #include "model/dataset.h"
@@ -45,7 +46,7 @@ std::vector<OptionDef> train_options() {
           opt::format,
           opt::quiet,
           switch_option("allow-other-build", "resume a checkpoint saved by another build"),
-          text_option("augment", "SPEC", "point augmentation: on, or dropout=,jitter=,scale=lo:hi,offset=,thin=p:n")};
+          augment_option("the questions stay those of the original scan")};
 }
 
 }  // namespace
@@ -90,13 +91,7 @@ int cmd_train(int argc, char** argv) {
   opt.stop_requested = [] { return g_stop_signal != 0; };
   std::signal(SIGINT, on_stop_signal);
   std::signal(SIGTERM, on_stop_signal);
-  if (a.has("augment")) {  // points only; the questions stay those of the original scan
-    try {
-      opt.augment = model::parse_point_augment(a.required("augment"));
-    } catch (const std::invalid_argument& e) {
-      throw UsageError(std::string("--augment: ") + e.what());
-    }
-  }
+  opt.augment = augment_from(a);  // points only; the questions stay those of the original scan
 
   const model::LoadOptions lo = dataset_options(a);
   model::TrainData data;

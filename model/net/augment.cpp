@@ -76,8 +76,14 @@ PointAugment parse_point_augment(const std::string& spec) {
   return a;
 }
 
-std::vector<LidarPoint> augment_points(const std::vector<LidarPoint>& points, const PointAugment& a, uint64_t seed) {
-  if (!a.enabled) return points;
+std::vector<LidarPoint> augment_points(const std::vector<LidarPoint>& points, const PointAugment& a, uint64_t seed,
+                                       std::vector<uint32_t>* kept) {
+  if (kept) kept->clear();
+  if (!a.enabled) {
+    if (kept)
+      for (size_t i = 0; i < points.size(); ++i) kept->push_back(static_cast<uint32_t>(i));
+    return points;
+  }
   SimRng rng(sim_mix(seed, sim_tag("augment")));
   const double scale = rng.uniform(a.intensity_scale_lo, a.intensity_scale_hi);
   const double offset = rng.uniform(-a.intensity_offset, a.intensity_offset);
@@ -88,7 +94,8 @@ std::vector<LidarPoint> augment_points(const std::vector<LidarPoint>& points, co
   }
   std::vector<LidarPoint> out;
   out.reserve(points.size());
-  for (const LidarPoint& p : points) {
+  for (size_t i = 0; i < points.size(); ++i) {
+    const LidarPoint& p = points[i];
     const int ring = std::clamp(static_cast<int>(std::lround(p.ring)), 0, 63);
     if (drop_ring[ring] || rng.chance(a.dropout)) continue;
     LidarPoint q = p;
@@ -99,15 +106,23 @@ std::vector<LidarPoint> augment_points(const std::vector<LidarPoint>& points, co
     }
     q.intensity = static_cast<float>(std::round(std::clamp(p.intensity * scale + offset, 0.0, 255.0)));
     out.push_back(q);
+    if (kept) kept->push_back(static_cast<uint32_t>(i));
   }
   return out;
 }
 
-std::vector<LidarPoint> training_points(const Scene& scene, const PointAugment& a, uint64_t seed, int64_t step) {
-  if (!a.enabled) return scene.points;
+std::vector<LidarPoint> training_points(const Scene& scene, const PointAugment& a, uint64_t seed, int64_t step,
+                                        std::vector<uint32_t>* kept) {
   uint64_t key = sim_mix(seed, sim_tag(scene.sample_token.c_str()));
   key = sim_mix(key, static_cast<uint64_t>(step + 1));
-  return augment_points(scene.points, a, key);
+  return augment_points(scene.points, a, key, kept);
+}
+
+std::vector<unsigned char> labels_of_kept(const std::vector<unsigned char>& labels, const std::vector<uint32_t>& kept) {
+  std::vector<unsigned char> out;
+  out.reserve(kept.size());
+  for (uint32_t i : kept) out.push_back(labels.at(i));
+  return out;
 }
 
 std::vector<LidarPoint> turn_points(const std::vector<LidarPoint>& points, double yaw, bool mirror) {
@@ -127,6 +142,22 @@ ScanTurn scan_turn(uint64_t seed, int64_t step) {
   t.yaw = rng.uniform(0.0, 2.0 * M_PI);
   t.mirror = rng.chance(0.5);
   return t;
+}
+
+LabelledPoints pretraining_points(const Scene& scene, const std::vector<unsigned char>& labels, const PointAugment& a,
+                                  bool turn, uint64_t seed, int64_t step) {
+  if (labels.size() != scene.points.size())
+    throw std::invalid_argument(scene.sample_token + ": " + std::to_string(labels.size()) + " labels for " +
+                                std::to_string(scene.points.size()) + " points");
+  LabelledPoints out;
+  std::vector<uint32_t> kept;
+  out.points = training_points(scene, a, seed, step, &kept);
+  out.labels = a.enabled ? labels_of_kept(labels, kept) : labels;
+  if (turn) {
+    const ScanTurn t = scan_turn(seed, step);
+    out.points = turn_points(out.points, t.yaw, t.mirror);
+  }
+  return out;
 }
 
 }  // namespace model

@@ -28,13 +28,19 @@ struct PointAugment {
 PointAugment parse_point_augment(const std::string& spec);
 
 // An augmented copy of `points`, the same for the same seed. Points whose return is kept
-// stay in their order; intensities stay in 0..255.
-std::vector<LidarPoint> augment_points(const std::vector<LidarPoint>& points, const PointAugment& a, uint64_t seed);
+// stay in their order; intensities stay in 0..255. `kept` (optional) receives, for each output
+// point, the index of the input point it came from, so per-point labels can follow the drop.
+std::vector<LidarPoint> augment_points(const std::vector<LidarPoint>& points, const PointAugment& a, uint64_t seed,
+                                       std::vector<uint32_t>* kept = nullptr);
 
 // The points a training step feeds the encoder for `scene` (its points loaded): augmented
 // per (seed, scan, step) when `a` is enabled, else the scan itself. The scene, its boxes
 // and the questions built from it are left as they are. step < 0: the frozen-encoder cache.
-std::vector<LidarPoint> training_points(const Scene& scene, const PointAugment& a, uint64_t seed, int64_t step);
+// `kept` as for augment_points (every index when `a` is off).
+std::vector<LidarPoint> training_points(const Scene& scene, const PointAugment& a, uint64_t seed, int64_t step,
+                                        std::vector<uint32_t>* kept = nullptr);
+
+
 
 // For training on per-point labels only (encoder pretraining): the scan turned about the
 // sensor's z axis by `yaw` (radians, counter-clockwise), after mirroring it across the x axis
@@ -51,5 +57,22 @@ struct ScanTurn {
   bool mirror = false;
 };
 ScanTurn scan_turn(uint64_t seed, int64_t step);
+
+// labels[kept[k]] for every k: the per-point labels of an augmented scan. Throws
+// std::out_of_range when an index is past the labels.
+std::vector<unsigned char> labels_of_kept(const std::vector<unsigned char>& labels, const std::vector<uint32_t>& kept);
+
+// A scan and its per-point labels, one label per point.
+struct LabelledPoints {
+  std::vector<LidarPoint> points;
+  std::vector<unsigned char> labels;
+};
+
+// What encoder pretraining step `step` trains on: the scene's points augmented as in
+// training_points (the labels of dropped points dropped with them), then turned by
+// scan_turn(seed, step) when `turn`. `labels` has one entry per scene point, else
+// std::invalid_argument.
+LabelledPoints pretraining_points(const Scene& scene, const std::vector<unsigned char>& labels, const PointAugment& a,
+                                  bool turn, uint64_t seed, int64_t step);
 
 }  // namespace model

@@ -105,4 +105,29 @@ void check_vocabulary(const Checkpoint& ck, const Tokenizer& tok, const std::str
                      " tokens, this build's tokenizer " + std::to_string(tok.size()) + " (or they differ in order)");
 }
 
+namespace {
+
+std::string shown(float v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+std::string shown(bool v) { return v ? "true" : "false"; }
+
+}  // namespace
+
+void check_same_encoder_input(const NetConfig& enc, const NetConfig& cfg, const std::string& path) {
+  auto differ = [&](const char* field, auto a, auto b) {
+    if (a != b)
+      throw std::runtime_error(path + ": the encoder was trained with " + field + " = " + shown(a) +
+                               ", the training config has " + shown(b));
+  };
+  differ("grid_size", enc.grid_size, cfg.grid_size);
+  differ("range_xy", enc.range_xy, cfg.range_xy);
+  differ("range_z_min", enc.range_z_min, cfg.range_z_min);
+  differ("range_z_max", enc.range_z_max, cfg.range_z_max);
+  differ("near_range", enc.near_range, cfg.near_range);
+  differ("height_above_ground", enc.height_above_ground, cfg.height_above_ground);
+}
+
 }  // namespace model::net

@@ -41,4 +41,9 @@ void load_tensors(torch::nn::Module& m, const Checkpoint& ck, const std::string&
 // Throws when the checkpoint's vocabulary differs from this build's tokenizer.
 void check_vocabulary(const Checkpoint& ck, const Tokenizer& tok, const std::string& path);
 
+// An encoder trained on one input (grid, range, height feature) gives wrong tokens on another,
+// with every tensor shape the same: throws naming `path` and the first field where the config
+// `enc` that trained the encoder differs from the config `cfg` that is to use it.
+void check_same_encoder_input(const NetConfig& enc, const NetConfig& cfg, const std::string& path);
+
 }  // namespace model::net

@@ -23,12 +23,21 @@ PretrainSummary pretrain_encoder(const NetConfig& cfg, std::vector<Scene>& scene
   torch::manual_seed(cfg.seed);
   Logger log(opt.log_path.empty() ? opt.out + ".log" : opt.log_path, opt.quiet);
   PointEncoder enc(cfg);
+  if (!opt.init.empty()) {  // continue an encoder pretraining (e.g. with augmentation)
+    const Checkpoint init = read_checkpoint(opt.init);
+    if (init.kind != "encoder")
+      throw std::runtime_error(opt.init + ": expected an encoder checkpoint, found kind '" + init.kind + "'");
+    check_same_encoder_input(init.config, cfg, opt.init);
+    load_tensors(*enc, init, opt.init);
+    log.line("encoder initialised from " + opt.init);
+  }
   std::vector<Scene*> usable;
   for (auto& s : scenes)
     if (!s.lidarseg_path.empty()) usable.push_back(&s);
   log.line("pretraining the encoder on " + std::to_string(usable.size()) + " labelled scans (" +
            std::to_string(scenes.size() - usable.size()) + " without per-point labels skipped)" +
-           (opt.turn ? "; each scan turned by a random yaw and mirrored half the time" : ""));
+           (opt.turn ? "; each scan turned by a random yaw and mirrored half the time" : "") +
+           (opt.augment.enabled ? "; each scan's points augmented, their labels following the kept points" : ""));
   if (usable.empty()) throw std::runtime_error("no keyframe has per-point labels (lidarseg); run `spatiallidar sim` data");
 
   torch::optim::AdamW optim(enc->parameters(), torch::optim::AdamWOptions(opt.lr)
@@ -63,16 +72,11 @@ PretrainSummary pretrain_encoder(const NetConfig& cfg, std::vector<Scene>& scene
         if (!had) sc.points.clear();
         continue;
       }
-      VoxelHierarchy h;
-      EncoderInput in;
-      if (opt.turn) {
-        const ScanTurn t = scan_turn(cfg.seed, step);
-        in = scan_to_input(turn_points(sc.points, t.yaw, t.mirror), cfg, &h);
-      } else {
-        in = scan_to_input(sc.points, cfg, &h);
-      }
+      const LabelledPoints seen = pretraining_points(sc, labels, opt.augment, opt.turn, cfg.seed, step);
       if (!had) sc.points.clear();
-      auto y = final_voxel_labels(h, labels, cfg.num_seg_classes);  // (V_L)
+      VoxelHierarchy h;
+      const EncoderInput in = scan_to_input(seen.points, cfg, &h);
+      auto y = final_voxel_labels(h, seen.labels, cfg.num_seg_classes);  // (V_L)
       static_cast<torch::optim::AdamWOptions&>(optim.param_groups()[0].options()).lr(opt.lr * cosine_lr_factor(step, total, warmup));
       optim.zero_grad();
       auto out = enc->forward(in);

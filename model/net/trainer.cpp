@@ -80,29 +80,6 @@ void check_resume(const TrainState& st, int64_t total, const std::string& digest
 
 // The weights the run starts from: the run it resumes (returned, with its state and optimizer),
 // a trained model (--init), a pretrained encoder, or the initialisation.
-// An encoder trained on one input (grid, range, height feature) gives wrong tokens on another,
-// with every tensor shape the same: refuse it by name.
-std::string shown(float v) {
-  std::ostringstream s;
-  s << v;
-  return s.str();
-}
-std::string shown(bool v) { return v ? "true" : "false"; }
-
-void check_same_encoder_input(const NetConfig& enc, const NetConfig& cfg, const std::string& path) {
-  auto differ = [&](const char* field, auto a, auto b) {
-    if (a != b)
-      throw std::runtime_error(path + ": the encoder was trained with " + field + " = " + shown(a) +
-                               ", the training config has " + shown(b));
-  };
-  differ("grid_size", enc.grid_size, cfg.grid_size);
-  differ("range_xy", enc.range_xy, cfg.range_xy);
-  differ("range_z_min", enc.range_z_min, cfg.range_z_min);
-  differ("range_z_max", enc.range_z_max, cfg.range_z_max);
-  differ("near_range", enc.near_range, cfg.near_range);
-  differ("height_above_ground", enc.height_above_ground, cfg.height_above_ground);
-}
-
 Checkpoint load_start_weights(SpatialLm& model, const Tokenizer& tok, const NetConfig& cfg, const TrainOptions& opt,
                               Logger& log) {
   if (!opt.resume.empty()) {

@@ -66,6 +66,9 @@ struct PretrainOptions {
   double time_budget_s = 0;
   bool turn = false;                // each step's scan turned by a random yaw and mirrored half
                                     // the time (turn_points in augment.h); labels stay aligned
+  PointAugment augment;             // each step's scan augmented (training_points); the labels
+                                    // of the dropped points are dropped with them
+  std::string init;                 // an encoder checkpoint to continue from ("" = fresh weights)
   bool quiet = false;
 };
 

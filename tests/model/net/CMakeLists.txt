@@ -5,7 +5,7 @@ sl_add_test(NAME test_net_tokenizer SOURCES test_tokenizer.cpp test_checkpoint_f
             LIBS sl_net nlohmann_json::nlohmann_json LABELS net)
 sl_add_test(NAME test_net_unit SOURCES test_shapes.cpp test_prl.cpp test_offset.cpp test_checkpoint.cpp test_tensor_cache.cpp
             LIBS sl_net ${TORCH_LIBRARIES} LABELS net)
-sl_add_test(NAME test_net_train SOURCES test_train_tiny.cpp test_train_resume.cpp test_train_hops.cpp LIBS sl_net ${TORCH_LIBRARIES} LABELS net)
+sl_add_test(NAME test_net_train SOURCES test_train_tiny.cpp test_train_resume.cpp test_train_hops.cpp test_pretrain.cpp LIBS sl_net ${TORCH_LIBRARIES} LABELS net)
 if(SL_SANITIZE)  # fewer tiny-training steps under ASan (test_train_tiny.cpp)
   target_compile_definitions(test_net_train PRIVATE SL_SANITIZED_BUILD=1)
 endif()

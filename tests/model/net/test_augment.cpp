@@ -87,6 +87,59 @@ TEST(Augment, DeterministicPerSeedAndOffMeansTheScan) {
   EXPECT_TRUE(same_points(model::training_points(scene, PointAugment{}, 1, 3), scene.points));
 }
 
+// Encoder pretraining drops points with their labels: `kept` names, for every output point,
+// the input point it came from, so labels_of_kept gives each kept point its own label.
+TEST(Augment, KeptIndicesNameTheSourcePointSoLabelsFollowTheDrop) {
+  auto set = model::testing::make_synthetic_set(1, 1, 3);
+  model::Scene& scene = set.scenes[0];
+  scene.points = ringed(scene);
+  for (size_t i = 0; i < scene.points.size(); ++i) scene.points[i].z = static_cast<float>(i) * 1e-3f;  // each unique
+  std::vector<unsigned char> labels(scene.points.size());
+  for (size_t i = 0; i < labels.size(); ++i) labels[i] = static_cast<unsigned char>(i % 7);
+  const PointAugment drop = model::parse_point_augment("dropout=0.3,jitter=0,scale=1:1,offset=0,thin=1:3");
+  std::vector<uint32_t> kept;
+  const auto pts = model::training_points(scene, drop, 5, 2, &kept);
+  ASSERT_EQ(kept.size(), pts.size());
+  ASSERT_LT(pts.size(), scene.points.size() * 9 / 10);  // a third dropped, and some beams
+  for (size_t k = 0; k < pts.size(); ++k) {
+    ASSERT_LT(kept[k], scene.points.size());
+    if (k) {
+      EXPECT_LT(kept[k - 1], kept[k]);  // order kept
+    }
+    EXPECT_EQ(pts[k].z, scene.points[kept[k]].z);
+    EXPECT_EQ(pts[k].ring, scene.points[kept[k]].ring);
+  }
+  const auto l = model::labels_of_kept(labels, kept);
+  ASSERT_EQ(l.size(), pts.size());
+  for (size_t k = 0; k < l.size(); ++k) EXPECT_EQ(l[k], kept[k] % 7);
+  model::training_points(scene, PointAugment{}, 5, 2, &kept);  // off: every point, in order
+  ASSERT_EQ(kept.size(), scene.points.size());
+  for (size_t i = 0; i < kept.size(); ++i) EXPECT_EQ(kept[i], i);
+  EXPECT_THROW(model::labels_of_kept(std::vector<unsigned char>(3), {0, 5}), std::out_of_range);
+}
+
+// What a pretraining step trains on: after dropout, lost beams and a turn, every point still
+// carries its own label (here the label is the point's ring, which none of them changes).
+TEST(Augment, PretrainingPointsKeepEachPointsLabelThroughDropAndTurn) {
+  auto set = model::testing::make_synthetic_set(1, 1, 3);
+  model::Scene& scene = set.scenes[0];
+  scene.points = ringed(scene);
+  std::vector<unsigned char> labels;
+  for (const auto& p : scene.points) labels.push_back(static_cast<unsigned char>(p.ring));
+  const PointAugment drop = model::parse_point_augment("dropout=0.4,thin=1:5");
+  for (int64_t step : {0, 1, 7}) {
+    const auto seen = model::pretraining_points(scene, labels, drop, /*turn=*/true, 3, step);
+    ASSERT_EQ(seen.labels.size(), seen.points.size());
+    ASSERT_LT(seen.points.size(), scene.points.size());
+    for (size_t k = 0; k < seen.points.size(); ++k) ASSERT_EQ(seen.labels[k], seen.points[k].ring) << k;
+  }
+  const auto plain = model::pretraining_points(scene, labels, PointAugment{}, false, 3, 0);
+  EXPECT_TRUE(same_points(plain.points, scene.points));
+  EXPECT_EQ(plain.labels, labels);
+  labels.pop_back();
+  EXPECT_THROW(model::pretraining_points(scene, labels, drop, false, 3, 0), std::invalid_argument);
+}
+
 TEST(Augment, BadSpecNamesTheField) {
   try {
     model::parse_point_augment("dropout=2");
