@@ -1,7 +1,9 @@
 // PTv3-style encoder stages, grid pooling and point-token selection.
 #include "model/net/encoder.h"
 
+#include "model/classes.h"
 #include "model/net/serialization.h"
+#include "model/sim/sim_world.h"
 
 namespace model::net {
 
@@ -33,9 +35,16 @@ std::vector<int64_t> final_voxel_of_points(const VoxelHierarchy& h) {
 }  // namespace
 
 const std::vector<int64_t>& foreground_lidarseg_classes() {
-  // adult, child, construction_worker, police_officer, bicycle, bus.bendy, bus.rigid, car,
-  // construction, motorcycle, trailer, truck
-  static const std::vector<int64_t> k{2, 3, 4, 6, 14, 15, 16, 17, 18, 21, 22, 23};
+  // The lidarseg categories the QA maps to one of its 8 classes (adult, child,
+  // construction_worker, police_officer, bicycle, bus.bendy, bus.rigid, car, construction,
+  // motorcycle, trailer, truck): one mapping for the annotations and the labels.
+  static const std::vector<int64_t> k = [] {
+    std::vector<int64_t> out;
+    const auto& names = lidarseg_category_names();
+    for (size_t i = 0; i < names.size(); ++i)
+      if (class_from_nuscenes_category(names[i]) != ObjectClass::none) out.push_back(static_cast<int64_t>(i));
+    return out;
+  }();
   return k;
 }
 

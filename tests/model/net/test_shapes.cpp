@@ -2,9 +2,13 @@
 // determinism under a seed.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
+#include "model/net/encoder.h"
 #include "model/net/examples.h"
 #include "model/net/losses.h"
 #include "model/net/spatial_lm.h"
+#include "model/sim/sim_world.h"
 #include "synthetic.h"
 
 namespace {
@@ -15,6 +19,25 @@ model::NetConfig small_config(model::Variant v) {
   auto cfg = model::tiny_config();
   cfg.variant = v;
   return cfg;
+}
+
+// The foreground mass that selects tokens is the lidarseg categories of the 8 QA classes: a
+// police officer and a bendy bus count, a police car, a barrier, a cone and the road do not.
+TEST(Shapes, ForegroundLidarsegCategoriesAreThoseOfTheQaClasses) {
+  const auto& fg = model::net::foreground_lidarseg_classes();
+  const auto& names = model::lidarseg_category_names();
+  auto has = [&](const std::string& name) {
+    const auto it = std::find(names.begin(), names.end(), name);
+    EXPECT_NE(it, names.end()) << name;
+    return std::count(fg.begin(), fg.end(), it - names.begin()) == 1;
+  };
+  EXPECT_EQ(fg.size(), 12u);
+  for (const char* n : {"vehicle.car", "vehicle.bus.bendy", "vehicle.bus.rigid", "human.pedestrian.police_officer",
+                        "human.pedestrian.child", "vehicle.motorcycle", "vehicle.trailer", "vehicle.construction"})
+    EXPECT_TRUE(has(n)) << n;
+  for (const char* n : {"vehicle.emergency.police", "movable_object.barrier", "movable_object.trafficcone",
+                        "flat.driveable_surface", "human.pedestrian.stroller", "static.vegetation"})
+    EXPECT_FALSE(has(n)) << n;
 }
 
 TEST(Shapes, EncoderTokensAndPrl) {
