@@ -22,14 +22,6 @@ namespace app {
 
 namespace {
 
-// Where the question's argmax-alpha proposal landed, as a suffix of the panel's argmax line.
-const char* landing_words(model::ArgmaxLanding l) {
-  static constexpr const char* kWords[model::kNumArgmaxLandings] = {
-      ": the target", ": the reference or intermediate the question names", ": another object of the target's class",
-      ": an object of another class", ": an object of no QA class", ""};
-  return kWords[static_cast<int>(l)];
-}
-
 void object_line(const char* role, const std::optional<model::QaObject>& o) {
   if (!o) return;
   ImGui::TextWrapped("%-12s %s at (%.2f, %.2f)", role, o->cls.c_str(), o->xy[0], o->xy[1]);
@@ -100,11 +92,12 @@ void draw_record_summary(AppState& s, bool with_trace) {
     ImGui::TextWrapped("proposals on objects (box + 0.5 m): %d of %d (%.0f %%)", z.proposals_on_object, z.proposals,
                        100.0 * z.proposal_share());
     const int j = model::argmax_alpha(*t);
-    const char* landing = "";
+    // Where it landed (target, a named hop, another object ...), as the report's table says it;
+    // without a target only whether it is on an annotated object.
+    const char* where = z.argmax_on_object ? "on an annotated object" : "on no annotated object";
     if (j >= 0 && r->target)
-      landing = landing_words(model::argmax_landing(s.data.scene, *r, target_box, t->proposals[j].p));
-    ImGui::TextWrapped("argmax-alpha proposal j=%d: %s%s", j,
-                       z.argmax_on_object ? "on an annotated object" : "on no annotated object", landing);
+      where = model::argmax_landing_words(model::argmax_landing(s.data.scene, *r, target_box, t->proposals[j].p));
+    ImGui::TextWrapped("argmax-alpha proposal j=%d: %s", j, where);
     if (z.tokens > 0)
       ImGui::TextWrapped("point tokens on objects: %d of %d (%.0f %%)", z.tokens_on_object, z.tokens,
                          100.0 * z.token_share());

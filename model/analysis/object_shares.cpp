@@ -48,6 +48,13 @@ constexpr double kTargetRadiusNoBox = 2.0;  // m: "the target" where its box is 
 
 const char* argmax_landing_name(ArgmaxLanding l) { return kLandingNames[static_cast<int>(l)]; }
 
+const char* argmax_landing_words(ArgmaxLanding l) {
+  static constexpr const char* kWords[kNumArgmaxLandings] = {
+      "on the target",         "on the reference or intermediate", "on another of its class",
+      "on another QA class", "on an object of no QA class",        "on no object"};
+  return kWords[static_cast<int>(l)];
+}
+
 ArgmaxLanding argmax_landing(const Scene& scene, const QaRecord& record, const Box* target_box, const Vec2f& p) {
   const Box* hit = nullptr;
   double best = 0;
@@ -92,10 +99,11 @@ std::string object_shares_line(const ObjectShares& s) {
 
 std::string argmax_landing_table(const ObjectShares& s) {
   if (s.landed() == 0) return {};
-  std::string out =
-      "| where the argmax-alpha proposal lands | n | on the target | on the reference or intermediate | on another "
-      "of its class | on another QA class | on an object of no QA class | on no object |\n"
-      "|---|---|---|---|---|---|---|---|\n";
+  std::string out = "| where the argmax-alpha proposal lands | n |";
+  for (int k = 0; k < kNumArgmaxLandings; ++k) out += std::string(" ") + argmax_landing_words(static_cast<ArgmaxLanding>(k)) + " |";
+  out += "\n|---|---|";
+  for (int k = 0; k < kNumArgmaxLandings; ++k) out += "---|";
+  out += "\n";
   auto row = [&out](const std::string& name, const int (&l)[kNumArgmaxLandings], int n) {
     if (n == 0) return;
     char b[64];

@@ -33,6 +33,9 @@ enum class ArgmaxLanding {
 };
 constexpr int kNumArgmaxLandings = 6;
 const char* argmax_landing_name(ArgmaxLanding l);  // "target", "same_class", ...
+// The landing in words, as the report's table heads it and the studio says it: "on the target",
+// "on another QA class", ...
+const char* argmax_landing_words(ArgmaxLanding l);
 
 // `target_box` is the scene box of the record's target, or null where unknown.
 ArgmaxLanding argmax_landing(const Scene& scene, const QaRecord& record, const Box* target_box, const Vec2f& p);

@@ -117,6 +117,13 @@ TEST(ObjectShares, ArgmaxLandingNamesWhatTheRetrievedProposalIsOn) {
   EXPECT_EQ(sh.landed(L::target), 2);
   EXPECT_EQ(sh.landed(), 6);
   const std::string table = model::argmax_landing_table(sh);
+  EXPECT_EQ(table.rfind("| where the argmax-alpha proposal lands | n | on the target | on the reference or intermediate | "
+                        "on another of its class | on another QA class | on an object of no QA class | on no object |\n"
+                        "|---|---|---|---|---|---|---|---|\n",
+                        0),
+            0u)
+      << table;
+  EXPECT_STREQ(model::argmax_landing_words(L::other_class), "on another QA class");  // the studio's words too
   EXPECT_NE(table.find("| localization | 5 | 40.0 % | 0.0 % | 20.0 % | 0.0 % | 20.0 % | 20.0 % |"), std::string::npos)
       << table;
   EXPECT_NE(table.find("| single_step | 1 | 0.0 % | 0.0 % | 0.0 % | 100.0 % | 0.0 % | 0.0 % |"), std::string::npos) << table;
