@@ -152,7 +152,7 @@ LabelledPoints pretraining_points(const Scene& scene, const std::vector<unsigned
   LabelledPoints out;
   std::vector<uint32_t> kept;
   out.points = training_points(scene, a, seed, step, &kept);
-  out.labels = a.enabled ? labels_of_kept(labels, kept) : labels;
+  out.labels = labels_of_kept(labels, kept);
   if (turn) {
     const ScanTurn t = scan_turn(seed, step);
     out.points = turn_points(out.points, t.yaw, t.mirror);

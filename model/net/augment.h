@@ -40,8 +40,6 @@ std::vector<LidarPoint> augment_points(const std::vector<LidarPoint>& points, co
 std::vector<LidarPoint> training_points(const Scene& scene, const PointAugment& a, uint64_t seed, int64_t step,
                                         std::vector<uint32_t>* kept = nullptr);
 
-
-
 // For training on per-point labels only (encoder pretraining): the scan turned about the
 // sensor's z axis by `yaw` (radians, counter-clockwise), after mirroring it across the x axis
 // (y -> -y) when `mirror`. Count, order, z, intensity and ring are kept, so per-point labels

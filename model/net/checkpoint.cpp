@@ -130,4 +130,11 @@ void check_same_encoder_input(const NetConfig& enc, const NetConfig& cfg, const 
   differ("height_above_ground", enc.height_above_ground, cfg.height_above_ground);
 }
 
+Checkpoint read_encoder_checkpoint(const std::string& path, const NetConfig& cfg) {
+  Checkpoint ck = read_checkpoint(path);
+  if (ck.kind != "encoder") throw std::runtime_error(path + ": expected an encoder checkpoint, found kind '" + ck.kind + "'");
+  check_same_encoder_input(ck.config, cfg, path);
+  return ck;
+}
+
 }  // namespace model::net

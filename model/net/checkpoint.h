@@ -46,4 +46,8 @@ void check_vocabulary(const Checkpoint& ck, const Tokenizer& tok, const std::str
 // `enc` that trained the encoder differs from the config `cfg` that is to use it.
 void check_same_encoder_input(const NetConfig& enc, const NetConfig& cfg, const std::string& path);
 
+// read_checkpoint of a pretrained encoder that `cfg` may use: throws naming `path` when it is
+// another kind of checkpoint or was trained on another input (check_same_encoder_input).
+Checkpoint read_encoder_checkpoint(const std::string& path, const NetConfig& cfg);
+
 }  // namespace model::net

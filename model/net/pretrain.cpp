@@ -24,11 +24,7 @@ PretrainSummary pretrain_encoder(const NetConfig& cfg, std::vector<Scene>& scene
   Logger log(opt.log_path.empty() ? opt.out + ".log" : opt.log_path, opt.quiet);
   PointEncoder enc(cfg);
   if (!opt.init.empty()) {  // continue an encoder pretraining (e.g. with augmentation)
-    const Checkpoint init = read_checkpoint(opt.init);
-    if (init.kind != "encoder")
-      throw std::runtime_error(opt.init + ": expected an encoder checkpoint, found kind '" + init.kind + "'");
-    check_same_encoder_input(init.config, cfg, opt.init);
-    load_tensors(*enc, init, opt.init);
+    load_tensors(*enc, read_encoder_checkpoint(opt.init, cfg), opt.init);
     log.line("encoder initialised from " + opt.init);
   }
   std::vector<Scene*> usable;
@@ -56,6 +52,7 @@ PretrainSummary pretrain_encoder(const NetConfig& cfg, std::vector<Scene>& scene
   auto weight = torch::ones({cfg.num_seg_classes});
   for (auto c : foreground_lidarseg_classes())
     if (c < cfg.num_seg_classes) weight[c] = 4.0;
+  const auto fg_idx = torch::tensor(foreground_lidarseg_classes(), torch::kLong);  // for the foreground IoU
   enc->train();
   for (int ep = 0; ep < opt.epochs && step < total; ++ep) {
     for (size_t i = 0; i < order.size(); ++i) order[i] = i;
@@ -91,7 +88,6 @@ PretrainSummary pretrain_encoder(const NetConfig& cfg, std::vector<Scene>& scene
         auto valid = y != -100;
         auto pred = out.seg_logits.argmax(1);
         m_acc.add(((pred == y) & valid).sum().item<double>() / std::max<double>(1, valid.sum().item<double>()));
-        auto fg_idx = torch::tensor(foreground_lidarseg_classes(), torch::kLong);
         auto is_fg = torch::isin(y, fg_idx), pred_fg = torch::isin(pred, fg_idx);
         m_fg.add((is_fg & pred_fg).sum().item<double>() / std::max<double>(1, (is_fg | pred_fg).sum().item<double>()));
       }

@@ -105,9 +105,7 @@ Checkpoint load_start_weights(SpatialLm& model, const Tokenizer& tok, const NetC
              (fresh.empty() ? std::string() : "; new tensors: " + names));
   }
   if (!opt.encoder_checkpoint.empty()) {  // with --init: that model's encoder is replaced
-    auto enc = read_checkpoint(opt.encoder_checkpoint);
-    if (enc.kind != "encoder") throw std::runtime_error(opt.encoder_checkpoint + ": expected an encoder checkpoint, found kind '" + enc.kind + "'");
-    check_same_encoder_input(enc.config, cfg, opt.encoder_checkpoint);
+    const auto enc = read_encoder_checkpoint(opt.encoder_checkpoint, cfg);
     load_tensors(*model, enc, opt.encoder_checkpoint, "encoder.");
     log.line("encoder initialised from " + opt.encoder_checkpoint + (opt.init.empty() ? "" : " (replacing the initial model's)"));
   }
