@@ -97,4 +97,24 @@ TEST_F(Pretrain, InitFromAnEncoderOfAnotherInputIsRefusedByName) {
   }
 }
 
+TEST_F(Pretrain, InitFromACheckpointOfAnotherKindIsRefusedByName) {
+  auto first = options("encoder");
+  first.max_steps = 1;
+  model::pretrain_encoder(cfg_, scenes_, first);
+  auto ck = model::net::read_checkpoint(first.out);
+  ck.kind = "model";
+  const std::string other = dir_.at("model.ckpt");
+  model::net::save_checkpoint(other, ck);
+  auto next = options("next");
+  next.init = other;
+  next.max_steps = 1;
+  try {
+    model::pretrain_encoder(cfg_, scenes_, next);
+    FAIL() << "a model checkpoint was taken for an encoder";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find(other + ": expected an encoder checkpoint, found kind 'model'"), std::string::npos) << what;
+  }
+}
+
 }  // namespace
