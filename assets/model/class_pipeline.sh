@@ -24,11 +24,8 @@ STEPS=${STEPS:-8000}
 TIME_BUDGET=${TIME_BUDGET:-4800}
 ARM=${ARM:-both}
 REAL=${REAL:-}
-export OMP_WAIT_POLICY=PASSIVE
-mkdir -p "$WORK/stages"
-[ -f "$WORK/class_init.ckpt" ] || cp "$INIT" "$WORK/class_init.ckpt"
-
 . "$(dirname "$0")/pipeline_lib.sh"
+start_work class_init.ckpt
 
 data_stages
 if [ "$ARM" = class ] || [ "$ARM" = both ]; then

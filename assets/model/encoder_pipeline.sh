@@ -26,12 +26,9 @@ ARM=${ARM:-both}
 REAL=${REAL:-}
 # Stronger than train --augment's defaults: the real scan is the domain to reach.
 AUG=dropout=0.2,jitter=0.04,scale=0.6:1.6,offset=6,thin=0.5:10
-export OMP_WAIT_POLICY=PASSIVE
-mkdir -p "$WORK/stages"
-# WORK/encoder_init.ckpt: the model both LM stages start from (INIT), before its encoder is replaced.
-[ -f "$WORK/encoder_init.ckpt" ] || cp "$INIT" "$WORK/encoder_init.ckpt"
-
 . "$(dirname "$0")/pipeline_lib.sh"
+# WORK/encoder_init.ckpt: the model both LM stages start from (INIT), before its encoder is replaced.
+start_work encoder_init.ckpt
 
 # pretrain NAME [FLAGS...]: one epoch of the train keyframes' lidarseg labels -> WORK/encoder_NAME.ckpt
 pretrain() {

@@ -18,11 +18,8 @@ STEPS=${STEPS:-6000}
 TIME_BUDGET=${TIME_BUDGET:-3300}
 REAL=${REAL:-}
 CFG=assets/model/objectness_config.json
-export OMP_WAIT_POLICY=PASSIVE
-mkdir -p "$WORK/stages"
-[ -f "$WORK/objectness_init.ckpt" ] || cp "$INIT" "$WORK/objectness_init.ckpt"
-
 . "$(dirname "$0")/pipeline_lib.sh"
+start_work objectness_init.ckpt
 
 data_stages
 # Every dense train question, on the initial model's own encoder (its tokens are cached).

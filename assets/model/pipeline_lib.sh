@@ -1,5 +1,6 @@
-# Sourced by train_pipeline.sh and v2_pipeline.sh: the stage runner and the data stages they
-# share. Both expect BIN (the spatiallidar program) and WORK (the work folder) to be set.
+# Sourced by the pipeline scripts (train_pipeline.sh, v2_pipeline.sh and the continuations of
+# the shipped model): the stage runner and the stages they share. Each expects BIN (the
+# spatiallidar program) and WORK (the work folder) to be set.
 
 # stage NAME "OUTPUTS" CMD...: runs CMD unless NAME is done; records the hashes of OUTPUTS.
 # A finished stage leaves WORK/stages/<name>.done (its command and the sha256 of its outputs).
@@ -10,6 +11,14 @@ stage() {
   "$@"
   { echo "$*"; (cd "$WORK" && sha256sum $outputs); } > "$WORK/stages/$name.tmp"
   mv "$WORK/stages/$name.tmp" "$WORK/stages/$name.done"
+}
+
+# start_work NAME: what a continuation script does before its stages: threads that sleep when
+# idle, WORK/stages, and INIT copied once to WORK/NAME (the model its LM stages start from).
+start_work() {
+  export OMP_WAIT_POLICY=PASSIVE
+  mkdir -p "$WORK/stages"
+  [ -f "$WORK/$1" ] || cp "$INIT" "$WORK/$1"
 }
 
 # start_flag CKPT INIT: "--resume CKPT" when a run left CKPT (it continues exactly), else

@@ -19,11 +19,8 @@ STEPS=${STEPS:-6000}
 TIME_BUDGET=${TIME_BUDGET:-3300}
 REAL=${REAL:-}
 CFG=assets/model/transfer_config.json
-export OMP_WAIT_POLICY=PASSIVE
-mkdir -p "$WORK/stages"
-[ -f "$WORK/init.ckpt" ] || cp "$INIT" "$WORK/init.ckpt"
-
 . "$(dirname "$0")/pipeline_lib.sh"
+start_work init.ckpt
 
 data_stages
 # One epoch of the 7600 train keyframes, with each point's height above the ground of its cell
