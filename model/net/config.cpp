@@ -76,7 +76,7 @@ NetConfig tiny_config() {
   X(pos_radius_no_box) X(lr_lm) X(lr_encoder) X(weight_decay) X(warmup_ratio) X(adam_beta1)  \
   X(adam_beta2) X(epochs) X(scans_per_step) X(freeze_encoder) X(grad_clip) X(near_range) \
   X(offset_bound) X(seed_min_fg) X(height_above_ground) X(seed_objectness) \
-  X(class_evidence)
+  X(class_evidence) X(seg_foreground_weight)
 
 namespace {
 
@@ -159,6 +159,7 @@ void validate_config(const NetConfig& c, const std::string& where) {
   whole("min_ref_points", c.min_ref_points, 0, 65536);
   real("offset_bound", c.offset_bound, 0, 100, true);
   real("seed_min_fg", c.seed_min_fg, 0, 0.9999f, false);
+  real("seg_foreground_weight", c.seg_foreground_weight, 0, 1000, true);
   real("lambda_prl", c.lambda_prl, 0, 1000, false);
   real("lambda_con", c.lambda_con, 0, 1000, false);
   real("tau", c.tau, 0, 100, true);

@@ -47,6 +47,10 @@ struct NetConfig {
   // a road that rises or falls away from the sensor does not change what an object looks like.
   bool height_above_ground = false;
   int num_seg_classes = 32;             // pretraining head: nuScenes lidarseg category indices
+  // Pretraining's cross-entropy weight of the QA-class (foreground) categories, against 1 for
+  // every other category. Rare in a scan, they are weighted up; the higher the weight, the more
+  // of what the head has not seen (a real street's clutter) it calls foreground.
+  float seg_foreground_weight = 4.0f;
   int max_tokens = 768;                 // cap on point tokens P handed to the LM / PRL
 
   // --- projector + LM (decoder-only, pre-norm, causal) ---

@@ -51,7 +51,7 @@ PretrainSummary pretrain_encoder(const NetConfig& cfg, std::vector<Scene>& scene
   // Foreground classes are rare in a scan; weight them up so the selection score learns them.
   auto weight = torch::ones({cfg.num_seg_classes});
   for (auto c : foreground_lidarseg_classes())
-    if (c < cfg.num_seg_classes) weight[c] = 4.0;
+    if (c < cfg.num_seg_classes) weight[c] = cfg.seg_foreground_weight;
   const auto fg_idx = torch::tensor(foreground_lidarseg_classes(), torch::kLong);  // for the foreground IoU
   enc->train();
   for (int ep = 0; ep < opt.epochs && step < total; ++ep) {

@@ -3,6 +3,7 @@
 // continues from an encoder checkpoint of the same input, refusing one of another input by name.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <string>
 
 #include "model/dataset.h"
@@ -76,6 +77,30 @@ TEST_F(Pretrain, AugmentedRunTrainsEveryScanAndInitContinuesFromItsWeights) {
   bool differs = false;
   for (size_t i = 0; i < a.tensors.size(); ++i) differs |= !a.tensors[i].second.equal(c.tensors[i].second);
   EXPECT_TRUE(differs);
+}
+
+// The foreground weight is the config's, not a constant: the same fresh encoder on the same
+// first scan reports another loss under another weight, and the value survives a checkpoint.
+TEST_F(Pretrain, ForegroundWeightComesFromTheConfigAndIsKeptInTheCheckpoint) {
+  auto run = [&](float w, const std::string& name) {
+    model::NetConfig c = cfg_;
+    c.seg_foreground_weight = w;
+    auto o = options(name);
+    o.max_steps = 1;
+    o.lr = 0;
+    return model::pretrain_encoder(c, scenes_, o).first_loss;
+  };
+  const double heavy = run(4.0f, "w4"), plain = run(1.0f, "w1");
+  EXPECT_GT(std::abs(heavy - plain), 1e-4) << "the weight did not reach the loss";
+  EXPECT_FLOAT_EQ(model::net::read_checkpoint(dir_.at("w1.ckpt")).config.seg_foreground_weight, 1.0f);
+  model::NetConfig zero = cfg_;
+  zero.seg_foreground_weight = 0;
+  try {
+    model::config_from_json(model::config_to_json(zero), "zero.json");
+    FAIL() << "a zero foreground weight was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("seg_foreground_weight"), std::string::npos) << e.what();
+  }
 }
 
 TEST_F(Pretrain, InitFromAnEncoderOfAnotherInputIsRefusedByName) {
