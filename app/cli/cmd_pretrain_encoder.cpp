@@ -32,6 +32,7 @@ std::vector<OptionDef> pretrain_options() {
           path_option("init", "FILE", "an encoder checkpoint to continue from (same input config)"),
           opt::log,
           opt::version,
+          opt::format.with_choices({"nuscenes"}).with_help("dataset layout (the per-point labels are nuScenes lidarseg)"),
           opt::quiet};
 }
 
@@ -57,9 +58,7 @@ int cmd_pretrain_encoder(int argc, char** argv) {
   opt.init = a.get("init", "");
   opt.augment = augment_from(a);
   opt.quiet = a.has("quiet");
-  model::LoadOptions lo;
-  lo.dataroot = a.required("dataroot");
-  lo.version = a.get("version", "");
+  const model::LoadOptions lo = dataset_options(a);  // lidarseg labels: the nuScenes layout
   auto ds = model::load_dataset(lo);
   auto inputs = model::dataset_inputs(ds);
   if (!opt.init.empty()) inputs.push_back(opt.init);

@@ -169,14 +169,29 @@ void build_barriers(SimWorld& w, SimRng& rng) {
                                  : (where < 0.75 ? rng.uniform(-0.3, 0.3) : sim_walk_outer(r, side) - side * 0.5);
     const bool curb_side = where < 0.5 || where >= 0.75;
     double u = w.ego_u0 + rng.uniform(-40, 55);
-    const int n = rng.range(4, 16);
-    const double pitch = rng.uniform(1.0, 3.0);
-    for (int i = 0; i < n; ++i, u += pitch) {
-      if (sim_in_cross_street(r, u, 2)) continue;
+    // Calibrated on the real keyframe (docs/realism.md): its row of 25 jersey barriers stands end
+    // to end, and their points are as dark as a car's (median intensity 11 against 61 for the
+    // bright plastic barriers this world had alone). Most rows are concrete; a quarter are plastic
+    // with reflective stripes. A jersey barrier has a wide foot and a narrow top.
+    const bool concrete = rng.chance(0.75);
+    const double reflect = concrete ? rng.uniform(6, 30) : rng.uniform(60, 120);
+    const int n = rng.range(4, 28);
+    const bool end_to_end = rng.chance(0.5);
+    const double pitch = end_to_end ? 0.0 : rng.uniform(1.0, 3.0);
+    for (int i = 0; i < n; ++i) {
       SimActor b = make_sim_actor("barrier", rng);
-      b.l = std::min(b.l, pitch - 0.1);
-      b.parts = {SimPart{0, 0, b.l / 2, b.w / 2, 0, b.h}};
-      push_actor(w, b, u, v + (curb_side ? 0.0 : rng.uniform(-0.05, 0.05)), rng.normal(0, 0.03), 0, 0, "");
+      b.reflect = static_cast<float>(reflect * rng.uniform(0.8, 1.25));
+      const double step = end_to_end ? b.l + 0.05 : pitch;
+      b.l = std::min(b.l, step - 0.05);
+      if (concrete) {
+        const double foot = 0.3 * b.h;
+        b.parts = {SimPart{0, 0, b.l / 2, b.w / 2, 0, foot}, SimPart{0, 0, b.l / 2, 0.25 * b.w, foot, b.h}};
+      } else {
+        b.parts = {SimPart{0, 0, b.l / 2, b.w / 2, 0, b.h}};
+      }
+      if (!sim_in_cross_street(r, u, 2))
+        push_actor(w, b, u, v + (curb_side ? 0.0 : rng.uniform(-0.05, 0.05)), rng.normal(0, 0.03), 0, 0, "");
+      u += step;
     }
   }
   for (int i = rng.range(0, 4); i > 0; --i) {  // stray cones at the kerbs

@@ -173,7 +173,9 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
     a.attribute = with_rider ? "cycle.with_rider" : "cycle.without_rider";
   } else if (kind == "barrier") {
     draw_size(a, rng, {2.2, 0.4, 1.2, 3.0, 0.5, 0.08, 0.3, 0.7, 1.0, 0.08, 0.8, 1.2});
-    annotate_as(a, "movable_object.barrier", kSegBarrier, rng.uniform(60, 120));
+    // Concrete (dark as a car body) or plastic with reflective stripes; build_barriers gives a
+    // whole row one material (docs/realism.md).
+    annotate_as(a, "movable_object.barrier", kSegBarrier, rng.chance(0.6) ? rng.uniform(6, 30) : rng.uniform(60, 120));
     a.parts = {part(0, 0, a.l / 2, a.w / 2, 0, a.h)};
   } else if (kind == "cone") {
     draw_size(a, rng, {0.41, 0.05, 0.3, 0.55, 0.41, 0.05, 0.3, 0.55, 0.9, 0.1, 0.6, 1.1});

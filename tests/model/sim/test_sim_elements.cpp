@@ -2,6 +2,7 @@
 // built alone in front of the sensor and scanned; porous and glass surfaces let rays through.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <set>
@@ -166,6 +167,27 @@ TEST(SimElements, BarriersAndConesAreAnnotatedMovableObjects) {
       }
   EXPECT_TRUE(cats.count("movable_object.barrier"));
   EXPECT_TRUE(cats.count("movable_object.trafficcone"));
+}
+
+// The barriers are calibrated on the real keyframe, whose row of concrete jersey barriers
+// returns as dark as a car (median intensity 11; the world before had bright plastic ones only,
+// median 61): most barrier rows are now concrete, so their points are about as dark as cars'.
+TEST(SimElements, MostBarrierPointsAreAsDarkAsCars) {
+  std::vector<float> barrier, car;
+  for (int s = 0; s < 48; ++s)
+    for (const auto& f : model::simulate_scene(9, s, 1))
+      for (size_t i = 0; i < f.labels.size(); ++i) {
+        if (f.labels[i] == 9) barrier.push_back(f.scene.points[i].intensity);
+        if (f.labels[i] == 17) car.push_back(f.scene.points[i].intensity);
+      }
+  ASSERT_GT(barrier.size(), 500u);
+  ASSERT_GT(car.size(), 500u);
+  auto median = [](std::vector<float> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  EXPECT_LT(median(barrier), 2.0f * median(car));
+  EXPECT_LT(median(barrier), 35.0f);
 }
 
 }  // namespace
