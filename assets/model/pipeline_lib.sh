@@ -25,8 +25,9 @@ start_work() {
 # "--init INIT" (the model a training stage starts from).
 start_flag() { [ -f "$1" ] && echo "--resume $1" || echo "--init $2"; }
 
-# The street-world data of the shipped models, deterministic in its seeds (regenerating it gives
-# the bytes that assets/model/stages/ records).
+# The street-world data of the shipped models, deterministic in its seeds: a binary of 75de7b9
+# or later (concrete barriers) gives the bytes that assets/model/barrier/stages/ records; the
+# world before, recorded in assets/model/stages/, needs a binary of an earlier commit.
 data_stages() {
   # 1000 scenes x 8 keyframes: 7600 train keyframes (950 scenes), 400 val keyframes (50 scenes).
   stage sim "sim/v1.0-sim/sample.json" \
