@@ -26,8 +26,9 @@ start_work() {
 start_flag() { [ -f "$1" ] && echo "--resume $1" || echo "--init $2"; }
 
 # The street-world data of the shipped models, deterministic in its seeds: a binary of 75de7b9
-# or later (concrete barriers) gives the bytes that assets/model/barrier/stages/ records; the
-# world before, recorded in assets/model/stages/, needs a binary of an earlier commit.
+# (concrete barriers) gives the bytes that assets/model/barrier/stages/ records, and the world
+# before, recorded in assets/model/stages/, needs a binary of an earlier commit. Later commits
+# calibrate the pedestrians' intensity (docs/realism.md) and make other bytes.
 data_stages() {
   # 1000 scenes x 8 keyframes: 7600 train keyframes (950 scenes), 400 val keyframes (50 scenes).
   stage sim "sim/v1.0-sim/sample.json" \

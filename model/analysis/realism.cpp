@@ -97,6 +97,12 @@ KeyframeRealism measure_keyframe_realism(const Scene& scene) {
     tests.push_back({&b, r * r});
   }
   std::vector<int> box_points(tests.size(), 0);
+  std::vector<int> box_group(tests.size(), -1);  // object group of a box within range, else -1
+  for (size_t j = 0; j < tests.size(); ++j) {
+    const Box& b = *tests[j].box;
+    if (std::hypot(b.x, b.y) <= kRealismObjectRange) box_group[j] = object_group(b);
+  }
+  std::vector<std::vector<double>> group_intensity(realism_object_groups().size());
   const std::vector<bool> ground = realism_ground_mask(pts);
   std::vector<double> zs, is;
   zs.reserve(pts.size()), is.reserve(pts.size());
@@ -111,9 +117,12 @@ KeyframeRealism measure_keyframe_realism(const Scene& scene) {
     k.height_share[hb] += 1;
     k.intensity_share[intensity_bin(p.intensity)] += 1;
     zs.push_back(p.z), is.push_back(p.intensity);
-    bool any = false;
+    bool any = false, counted = false;
     for (size_t j = 0; j < tests.size(); ++j)
-      if (tests[j].contains(p)) ++box_points[j], any = true;
+      if (tests[j].contains(p)) {
+        ++box_points[j], any = true;
+        if (box_group[j] >= 0 && !counted) group_intensity[box_group[j]].push_back(p.intensity), counted = true;
+      }
     if (any) ++in_box;
     if (ground[i]) ++on_ground;
     else if (!any) ++clutter;
@@ -129,6 +138,8 @@ KeyframeRealism measure_keyframe_realism(const Scene& scene) {
     if (g < 0 || d > kRealismObjectRange) continue;
     k.objects.push_back({g, d, box_points[j]});
   }
+  for (const auto& v : group_intensity)
+    k.object_intensity.push_back(v.size() >= size_t(kRealismMinObjectPoints) ? median(v) : -1.0);
   return k;
 }
 
@@ -265,6 +276,18 @@ RealismReport compare_realism(const std::vector<KeyframeRealism>& sim, const std
     r.stats.push_back(make_stat("object_points_" + groups[g],
                                 groups[g] + " boxes within 50 m: median points x (distance / 10 m)^2", s, q, false,
                                 min_sim));
+  }
+  for (int g = 0; g < static_cast<int>(groups.size()); ++g) {
+    std::vector<double> s, q;
+    auto have = [g](const KeyframeRealism& k) { return size_t(g) < k.object_intensity.size() && k.object_intensity[g] >= 0; };
+    for (const auto& k : sim)
+      if (have(k)) s.push_back(k.object_intensity[g]);
+    for (const auto& k : real)
+      if (have(k)) q.push_back(k.object_intensity[g]);
+    r.stats.push_back(make_stat("object_intensity_" + groups[g],
+                                "median intensity of the points in " + groups[g] + " boxes within 50 m (keyframes with >= " +
+                                    std::to_string(kRealismMinObjectPoints) + " of them)",
+                                s, q, false, min_sim));
   }
 
   r.rings = share_curve("returns per ring", sim, real, &KeyframeRealism::ring_share, 0, 1);

@@ -18,6 +18,8 @@ constexpr double kRealismHeightLo = -3.0, kRealismHeightStep = 0.25;
 constexpr int kRealismIntensityBins = 16;     // log-like edges, see realism_intensity_edges()
 constexpr double kRealismGroundLift = 0.3;    // ground: ground_levels() (analysis/ground.h) + 0.3 m
 constexpr double kRealismObjectRange = 50.0;  // objects farther than this are not counted
+// A keyframe's median intensity of an object group counts when its boxes hold this many points.
+constexpr int kRealismMinObjectPoints = 20;
 // Points nearer than this (BEV) to the sensor are the ego's body and, on nuScenes scans, the
 // placeholders written for rays without a return; "returns" below are the points beyond.
 constexpr double kRealismNear = 1.6;
@@ -48,6 +50,11 @@ struct KeyframeRealism {
   double ground_share = 0;   // points at or below the ground rule
   double near_share = 0;     // points within kRealismNear of the sensor
   std::vector<RealismObject> objects;  // boxes of the object groups within kRealismObjectRange
+  // Per object group: the median intensity of the points in its boxes within
+  // kRealismObjectRange, or -1 when they hold fewer than kRealismMinObjectPoints points. The
+  // pooled intensity histogram cannot tell a world whose barriers are all bright plastic from
+  // one of dark concrete ones; this can.
+  std::vector<double> object_intensity;
 };
 
 // Measures a keyframe whose points are loaded. Throws std::invalid_argument (naming the

@@ -142,7 +142,9 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
       a.category = kind == "worker" ? "human.pedestrian.construction_worker" : "human.pedestrian.adult";
       a.label = kind == "worker" ? kSegWorker : kSegAdult;
     }
-    a.reflect = static_cast<float>(kind == "worker" ? rng.uniform(50, 90) : rng.uniform(5, 25));
+    // Clothing: the real keyframe's pedestrians return a median intensity of 22 (realism's
+    // object_intensity_pedestrian); 5-25 gave 10.
+    a.reflect = static_cast<float>(kind == "worker" ? rng.uniform(50, 90) : rng.uniform(10, 45));
     // Two legs (apart in the stride when walking), torso, two arms, head.
     const double hl = a.l / 2, hw = a.w / 2;
     const double stride = rng.uniform(0.0, 0.5) * hl;

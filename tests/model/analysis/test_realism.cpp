@@ -56,6 +56,46 @@ TEST(Realism, GroundRuleSharesAndObjectsOnAHandMadeScan) {
   EXPECT_NEAR(sum, 1.0, 1e-9);
 }
 
+// Intensity per object group: the pooled histogram cannot tell bright plastic barriers from
+// dark concrete ones, the per-group median can (docs/realism.md, "Barriers by material").
+TEST(Realism, ObjectIntensityIsTheMedianOfEachGroupsBoxPoints) {
+  Scene s = flat_scan_with_box();  // the car's 100 points have intensity 30
+  for (int k = 0; k < 25; ++k) s.points.push_back({-3.0f + 0.05f * k, 2.0f, -1.2f, float(8 + k % 5), 18.0f});
+  for (int k = 0; k < 5; ++k) s.points.push_back({0.0f, -6.0f + 0.05f * k, -1.2f, 90.0f, 18.0f});
+  Box near_barrier, sparse_barrier;
+  near_barrier.category = sparse_barrier.category = "movable_object.barrier";
+  near_barrier.x = -2.4, near_barrier.y = 2.0, near_barrier.z = -1.2, near_barrier.l = 2.0, near_barrier.w = 0.6,
+  near_barrier.h = 1.0;
+  sparse_barrier = near_barrier;
+  sparse_barrier.x = 0.0, sparse_barrier.y = -5.9, sparse_barrier.l = 0.6, sparse_barrier.w = 2.0;
+  s.boxes.push_back(near_barrier);
+  s.boxes.push_back(sparse_barrier);
+  const auto k = model::measure_keyframe_realism(s);
+  ASSERT_EQ(k.object_intensity.size(), model::realism_object_groups().size());
+  EXPECT_DOUBLE_EQ(k.object_intensity[0], 30.0);  // car
+  EXPECT_DOUBLE_EQ(k.object_intensity[1], -1.0);  // no pedestrian box
+  EXPECT_DOUBLE_EQ(k.object_intensity[2], 10.5);  // 25 dark points (8-12) and 5 bright ones (90): median 10.5
+
+  // Fewer than kRealismMinObjectPoints points in a group's boxes: no number for that keyframe.
+  Scene few = s;
+  few.boxes.erase(few.boxes.begin() + 1);  // only the sparse barrier (5 points) is left
+  EXPECT_DOUBLE_EQ(model::measure_keyframe_realism(few).object_intensity[2], -1.0);
+
+  // The comparison names it: a dark real barrier against bright simulated ones is outside.
+  std::vector<model::KeyframeRealism> bright(60, k);
+  for (auto& b : bright) b.object_intensity[2] = 61;
+  const auto r = model::compare_realism(bright, {k});
+  bool seen = false;
+  for (const auto& st : r.stats)
+    if (st.name == "object_intensity_barrier") {
+      seen = true;
+      EXPECT_TRUE(st.available);
+      EXPECT_FALSE(st.inside);
+      EXPECT_DOUBLE_EQ(st.real, 10.5);
+    }
+  EXPECT_TRUE(seen);
+}
+
 TEST(Realism, GroundFollowsEachCellNotOnePlane) {
   // A slope: z rises 0.25 m per 4 m cell; the per-cell rule keeps all of it as ground.
   Scene s;
