@@ -92,16 +92,13 @@ KeyframeRealism measure_keyframe_realism(const Scene& scene) {
   k.intensity_share.assign(kRealismIntensityBins, 0);
 
   std::vector<BoxTest> tests;
+  std::vector<int> box_group;  // per box: its object group when within kRealismObjectRange, else -1
   for (const Box& b : scene.boxes) {
     const double r = 0.5 * std::hypot(b.l, b.w) + 1e-6;
     tests.push_back({&b, r * r});
+    box_group.push_back(std::hypot(b.x, b.y) <= kRealismObjectRange ? object_group(b) : -1);
   }
   std::vector<int> box_points(tests.size(), 0);
-  std::vector<int> box_group(tests.size(), -1);  // object group of a box within range, else -1
-  for (size_t j = 0; j < tests.size(); ++j) {
-    const Box& b = *tests[j].box;
-    if (std::hypot(b.x, b.y) <= kRealismObjectRange) box_group[j] = object_group(b);
-  }
   std::vector<std::vector<double>> group_intensity(realism_object_groups().size());
   const std::vector<bool> ground = realism_ground_mask(pts);
   std::vector<double> zs, is;
@@ -131,13 +128,8 @@ KeyframeRealism measure_keyframe_realism(const Scene& scene) {
   normalise(k.ring_share, n), normalise(k.height_share, n), normalise(k.intensity_share, n);
   k.z_median = median(zs), k.intensity_median = median(is);
   k.in_box_share = in_box / n, k.clutter_share = clutter / n, k.ground_share = on_ground / n, k.near_share = near / n;
-  for (size_t j = 0; j < scene.boxes.size(); ++j) {
-    const Box& b = scene.boxes[j];
-    const int g = object_group(b);
-    const double d = std::hypot(b.x, b.y);
-    if (g < 0 || d > kRealismObjectRange) continue;
-    k.objects.push_back({g, d, box_points[j]});
-  }
+  for (size_t j = 0; j < tests.size(); ++j)
+    if (box_group[j] >= 0) k.objects.push_back({box_group[j], std::hypot(tests[j].box->x, tests[j].box->y), box_points[j]});
   for (const auto& v : group_intensity)
     k.object_intensity.push_back(v.size() >= size_t(kRealismMinObjectPoints) ? median(v) : -1.0);
   return k;

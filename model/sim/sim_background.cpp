@@ -174,7 +174,7 @@ void build_barriers(SimWorld& w, SimRng& rng) {
     // bright plastic barriers this world had alone). Most rows are concrete; a quarter are plastic
     // with reflective stripes. A jersey barrier has a wide foot and a narrow top.
     const bool concrete = rng.chance(0.75);
-    const double reflect = concrete ? rng.uniform(6, 30) : rng.uniform(60, 120);
+    const double reflect = sim_barrier_reflect(rng, concrete);
     const int n = rng.range(4, 28);
     const bool end_to_end = rng.chance(0.5);
     const double pitch = end_to_end ? 0.0 : rng.uniform(1.0, 3.0);
@@ -183,12 +183,7 @@ void build_barriers(SimWorld& w, SimRng& rng) {
       b.reflect = static_cast<float>(reflect * rng.uniform(0.8, 1.25));
       const double step = end_to_end ? b.l + 0.05 : pitch;
       b.l = std::min(b.l, step - 0.05);
-      if (concrete) {
-        const double foot = 0.3 * b.h;
-        b.parts = {SimPart{0, 0, b.l / 2, b.w / 2, 0, foot}, SimPart{0, 0, b.l / 2, 0.25 * b.w, foot, b.h}};
-      } else {
-        b.parts = {SimPart{0, 0, b.l / 2, b.w / 2, 0, b.h}};
-      }
+      shape_sim_barrier(b, concrete);
       if (!sim_in_cross_street(r, u, 2))
         push_actor(w, b, u, v + (curb_side ? 0.0 : rng.uniform(-0.05, 0.05)), rng.normal(0, 0.03), 0, 0, "");
       u += step;

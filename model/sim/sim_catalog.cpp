@@ -175,10 +175,9 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
     a.attribute = with_rider ? "cycle.with_rider" : "cycle.without_rider";
   } else if (kind == "barrier") {
     draw_size(a, rng, {2.2, 0.4, 1.2, 3.0, 0.5, 0.08, 0.3, 0.7, 1.0, 0.08, 0.8, 1.2});
-    // Concrete (dark as a car body) or plastic with reflective stripes; build_barriers gives a
-    // whole row one material (docs/realism.md).
-    annotate_as(a, "movable_object.barrier", kSegBarrier, rng.chance(0.6) ? rng.uniform(6, 30) : rng.uniform(60, 120));
-    a.parts = {part(0, 0, a.l / 2, a.w / 2, 0, a.h)};
+    // Concrete or plastic; build_barriers gives a whole row one material and its profile.
+    annotate_as(a, "movable_object.barrier", kSegBarrier, sim_barrier_reflect(rng, rng.chance(0.6)));
+    shape_sim_barrier(a, false);
   } else if (kind == "cone") {
     draw_size(a, rng, {0.41, 0.05, 0.3, 0.55, 0.41, 0.05, 0.3, 0.55, 0.9, 0.1, 0.6, 1.1});
     annotate_as(a, "movable_object.trafficcone", kSegCone, rng.uniform(90, 160));
@@ -187,6 +186,17 @@ SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider) {
     throw std::invalid_argument("make_sim_actor: unknown kind '" + kind + "'");
   }
   return a;
+}
+
+double sim_barrier_reflect(SimRng& rng, bool concrete) { return concrete ? rng.uniform(6, 30) : rng.uniform(60, 120); }
+
+void shape_sim_barrier(SimActor& b, bool concrete) {
+  if (!concrete) {
+    b.parts = {part(0, 0, b.l / 2, b.w / 2, 0, b.h)};
+    return;
+  }
+  const double foot = 0.3 * b.h;
+  b.parts = {part(0, 0, b.l / 2, b.w / 2, 0, foot), part(0, 0, b.l / 2, 0.25 * b.w, foot, b.h)};
 }
 
 }  // namespace model

@@ -93,6 +93,13 @@ SimWorld build_sim_world(uint64_t seed, int scene_index, int frames);
 class SimRng;
 SimActor make_sim_actor(const std::string& kind, SimRng& rng, bool with_rider = true);
 
+// Barrier materials, calibrated on the real keyframe (docs/realism.md): the reflectance of a
+// concrete barrier (as dark as a car body) or of a plastic one with reflective stripes.
+double sim_barrier_reflect(SimRng& rng, bool concrete);
+// A barrier's solid for its current l, w, h: a jersey profile (a wide foot, a narrow top) when
+// concrete, else one box.
+void shape_sim_barrier(SimActor& barrier, bool concrete);
+
 // Lidarseg category names by index 0..31 (the nuScenes-lidarseg list).
 const std::vector<std::string>& lidarseg_category_names();
 

@@ -38,6 +38,19 @@ class Pretrain : public ::testing::Test {
     p.epochs = 1;
     return p;
   }
+  // Pretraining one step from `init` must be refused; returns what it said ("" when it was not).
+  std::string refusal_of_init(const std::string& init) {
+    auto next = options("next");
+    next.init = init;
+    next.max_steps = 1;
+    try {
+      model::pretrain_encoder(cfg_, scenes_, next);
+    } catch (const std::runtime_error& e) {
+      return e.what();
+    }
+    ADD_FAILURE() << init << " was accepted as the encoder to continue";
+    return "";
+  }
   test_support::TempDir dir_{"pretrain"};
   std::vector<model::Scene> scenes_;
   model::NetConfig cfg_;
@@ -109,17 +122,9 @@ TEST_F(Pretrain, InitFromAnEncoderOfAnotherInputIsRefusedByName) {
   model::NetConfig ground = cfg_;
   ground.height_above_ground = !cfg_.height_above_ground;
   model::pretrain_encoder(ground, scenes_, first);
-  auto next = options("next");
-  next.init = first.out;
-  next.max_steps = 1;
-  try {
-    model::pretrain_encoder(cfg_, scenes_, next);
-    FAIL() << "an encoder of another input was accepted";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(first.out), std::string::npos) << what;
-    EXPECT_NE(what.find("height_above_ground"), std::string::npos) << what;
-  }
+  const std::string what = refusal_of_init(first.out);
+  EXPECT_NE(what.find(first.out), std::string::npos) << what;
+  EXPECT_NE(what.find("height_above_ground"), std::string::npos) << what;
 }
 
 TEST_F(Pretrain, InitFromACheckpointOfAnotherKindIsRefusedByName) {
@@ -130,16 +135,8 @@ TEST_F(Pretrain, InitFromACheckpointOfAnotherKindIsRefusedByName) {
   ck.kind = "model";
   const std::string other = dir_.at("model.ckpt");
   model::net::save_checkpoint(other, ck);
-  auto next = options("next");
-  next.init = other;
-  next.max_steps = 1;
-  try {
-    model::pretrain_encoder(cfg_, scenes_, next);
-    FAIL() << "a model checkpoint was taken for an encoder";
-  } catch (const std::runtime_error& e) {
-    const std::string what = e.what();
-    EXPECT_NE(what.find(other + ": expected an encoder checkpoint, found kind 'model'"), std::string::npos) << what;
-  }
+  const std::string what = refusal_of_init(other);
+  EXPECT_NE(what.find(other + ": expected an encoder checkpoint, found kind 'model'"), std::string::npos) << what;
 }
 
 }  // namespace
