@@ -13,8 +13,7 @@ namespace app {
 namespace {
 
 std::vector<OptionDef> ask_options() {
-  return {opt::checkpoint, opt::dataroot, opt::sample.with_help("the keyframe to ask about"), opt::version,
-          opt::format};
+  return joined(dataset_option_defs(), {opt::checkpoint, opt::sample.with_help("the keyframe to ask about")});
 }
 
 }  // namespace

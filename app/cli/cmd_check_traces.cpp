@@ -20,12 +20,11 @@ long line_of(const model::TraceProblem& p) {
   return colon == std::string::npos ? 0 : std::atol(p.where.c_str() + colon + 1);
 }
 std::vector<OptionDef> check_traces_options() {
-  return {opt::traces.with_help("the traces file to check"),
-          opt::qa.with_help("QA records: every qa_id must be one of them (once)"),
-          opt::dataroot.with_help("dataset root: token centres and coordinates must lie inside their scan"),
-          opt::format,
-          opt::version,
-          path_option("expand", "OUT", "write the records self-contained (no scan blocks) when there is no problem")};
+  return joined(
+      dataset_option_defs(opt::dataroot.with_help("dataset root: token centres and coordinates must lie inside their scan")),
+      {opt::traces.with_help("the traces file to check"),
+       opt::qa.with_help("QA records: every qa_id must be one of them (once)"),
+       path_option("expand", "OUT", "write the records self-contained (no scan blocks) when there is no problem")});
 }
 
 }  // namespace

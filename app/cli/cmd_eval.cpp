@@ -36,7 +36,7 @@ void check_split_has_records(const std::vector<model::QaRecord>& records, const 
 }
 
 std::vector<OptionDef> eval_options() {
-  return {opt::dataroot,
+  return joined(dataset_option_defs(), {
           opt::qa,
           opt::out.with_help("the report (JSON) to write"),
           opt::checkpoint,
@@ -45,14 +45,12 @@ std::vector<OptionDef> eval_options() {
           opt::limit.with_help("evaluate at most N records (0 = all)"),
           opt::threads.with_help("worker threads (default: OMP_NUM_THREADS, else every core)"),
           opt::md.with_help("the tables as Markdown"),
-          opt::version,
-          opt::format,
           opt::quiet,
           opt::shard.with_help("evaluate the i-th (0-based) of n contiguous blocks of the scans"),
           real_option("seed-min-fg", "P", "NMS seeds only from point tokens with foreground probability >= P", 0, 1,
                       false, true),
           choice_option("seed-objectness", "NMS seeds only from point tokens over object-like clusters (on|off)",
-                        {"on", "off"})};
+                        {"on", "off"})});
 }
 
 }  // namespace

@@ -27,13 +27,11 @@ const char* kUsage =
     "(12 edges and a heading tick each; cell arrays box_class, box_index).\n";
 
 std::vector<OptionDef> export_vtp_options() {
-  return {opt::dataroot,
-          opt::format,
-          opt::version,
+  return joined(dataset_option_defs(), {
           opt::sample.with_help("the keyframe (default: the trace's sample, else the first keyframe)"),
           opt::traces.with_help("traces JSONL (docs/traces.md) holding the trace of record --id"),
           text_option("id", "ID", "the QA id whose trace to attach (with --traces)"),
-          opt::out.with_help("the .vtp to write")};
+          opt::out.with_help("the .vtp to write")});
 }
 
 }  // namespace

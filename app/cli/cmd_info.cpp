@@ -26,8 +26,8 @@ const char* kUsage =
     "that were skipped are listed with the reason and do not change the exit code.\n";
 
 std::vector<OptionDef> info_options() {
-  return {opt::dataroot, opt::format, opt::version,
-          switch_option("no-points", "do not read the scans (no points-per-scan line, no scan checks)")};
+  return joined(dataset_option_defs(),
+                {switch_option("no-points", "do not read the scans (no points-per-scan line, no scan checks)")});
 }
 
 constexpr int kMinPoints = 5;     // docs/qa_rules.md section 1 [paper]

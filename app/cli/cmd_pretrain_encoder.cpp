@@ -16,8 +16,10 @@ namespace app {
 namespace {
 
 std::vector<OptionDef> pretrain_options() {
-  return {opt::dataroot,
-          opt::out.with_help("the encoder checkpoint to write"),
+  return joined(
+      dataset_option_defs(opt::dataroot, opt::format.with_choices({"nuscenes"}).with_help(
+                                             "dataset layout (the per-point labels are nuScenes lidarseg)")),
+      {opt::out.with_help("the encoder checkpoint to write"),
           opt::config,
           opt::tiny,
           opt::split.with_help("which keyframes to train on (default train)"),
@@ -31,9 +33,7 @@ std::vector<OptionDef> pretrain_options() {
           augment_option("the labels of dropped points are dropped with them"),
           path_option("init", "FILE", "an encoder checkpoint to continue from (same input config)"),
           opt::log,
-          opt::version,
-          opt::format.with_choices({"nuscenes"}).with_help("dataset layout (the per-point labels are nuScenes lidarseg)"),
-          opt::quiet};
+          opt::quiet});
 }
 
 }  // namespace

@@ -28,10 +28,10 @@ const char* kUsage =
     "section 6.\n";
 
 std::vector<OptionDef> qa_options() {
-  return {opt::dataroot.with_help("dataset root (nuScenes layout: holds the version folder; or KITTI object)"),
-          opt::version,
-          opt::format.with_choices({"nuscenes", "kitti"}),
-          opt::out.with_help("QA JSONL to write"),
+  return joined(
+      dataset_option_defs(opt::dataroot.with_help("dataset root (nuScenes layout: holds the version folder; or KITTI object)"),
+                          opt::format.with_choices({"nuscenes", "kitti"})),
+      {opt::out.with_help("QA JSONL to write"),
           opt::seed.with_help("run seed of every draw and of the balancing (default 0)"),
           opt::jobs,
           opt::shard.with_help("only the i-th (0-based) of n contiguous blocks of keyframes"),
@@ -44,7 +44,7 @@ std::vector<OptionDef> qa_options() {
           int_option("maneuver", "N", "cap: maneuvers drawn (1)", 0, model::kNumManeuvers),
           switch_option("no-balance", "keep every maneuver record (breaks docs/qa_rules.md balance)"),
           switch_option("all-items", "every valid item of every task (dense training QA; the maneuver balance "
-                                     "still applies unless --no-balance)")};
+                                     "still applies unless --no-balance)")});
 }
 
 std::string stats_json_path(const std::string& md) {

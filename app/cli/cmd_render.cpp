@@ -55,9 +55,7 @@ const char* kUsage =
     "or shared normalisation, top-k masking, layers and titles; the flags override it.\n";
 
 std::vector<OptionDef> render_options() {
-  return {opt::dataroot,
-          opt::format,
-          opt::version,
+  return joined(dataset_option_defs(), {
           opt::sample.with_help("keyframe to draw (default: the QA record's, else the first keyframe)"),
           opt::qa.with_help("QA records (needed by qa and composite; --id names the record and its trace)"),
           text_option("id", "ID", "the QA record to draw"),
@@ -75,7 +73,7 @@ std::vector<OptionDef> render_options() {
           path_option("recipe", "R", "figure recipe JSON (viz/recipe.h)"),
           opt::jobs.with_help("batch worker threads (default 1)"),
           opt::shard.with_help("batch: only the i-th contiguous block (0-based) of the list's scans, so each scan is "
-                               "loaded (and encoded, with --checkpoint) by one shard")};
+                               "loaded (and encoded, with --checkpoint) by one shard")});
 }
 
 struct Job {

@@ -15,14 +15,10 @@ namespace app {
 namespace {
 
 std::vector<OptionDef> score_options() {
-  return {opt::traces.with_help("the traces to score (docs/traces.md)"),
-          opt::qa.with_help("their QA records"),
-          opt::out.with_help("the report (JSON) to write"),
-          opt::md,
-          opt::split.with_help("which records to score (default all)"),
-          opt::dataroot.with_help("dataset root: the failure taxonomy takes the target boxes"),
-          opt::format,
-          opt::version};
+  return joined(dataset_option_defs(opt::dataroot.with_help("dataset root: the failure taxonomy takes the target boxes")),
+                {opt::traces.with_help("the traces to score (docs/traces.md)"), opt::qa.with_help("their QA records"),
+                 opt::out.with_help("the report (JSON) to write"), opt::md,
+                 opt::split.with_help("which records to score (default all)")});
 }
 
 }  // namespace

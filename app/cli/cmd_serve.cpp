@@ -23,8 +23,8 @@ void reply(const std::string& line) {
 }
 
 std::vector<OptionDef> serve_options() {
-  return {opt::checkpoint, opt::dataroot.with_help("dataset root a request's lidar_path is read under"), opt::format,
-          opt::version};
+  return joined(dataset_option_defs(opt::dataroot.with_help("dataset root a request's lidar_path is read under")),
+                {opt::checkpoint});
 }
 
 }  // namespace

@@ -23,7 +23,7 @@ std::vector<OptionDef> train_options() {
   std::vector<std::string> variants;  // every model::Variant, by name
   for (int i = 0; i <= static_cast<int>(model::Variant::prl_keype_hops_offset); ++i)
     variants.push_back(model::variant_name(static_cast<model::Variant>(i)));
-  return {opt::dataroot,
+  return joined(dataset_option_defs(), {
           opt::qa,
           opt::out.with_help("the checkpoint to write"),
           choice_option("variant", "the model variant (default: the config's)", variants),
@@ -42,11 +42,9 @@ std::vector<OptionDef> train_options() {
           opt::log,
           opt::seed.with_help("random seed (default: the config's)"),
           path_option("export", "FILE", "also write the trained weights alone here"),
-          opt::version,
-          opt::format,
           opt::quiet,
           switch_option("allow-other-build", "resume a checkpoint saved by another build"),
-          augment_option("the questions stay those of the original scan")};
+          augment_option("the questions stay those of the original scan")});
 }
 
 }  // namespace

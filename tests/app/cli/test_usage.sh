@@ -23,6 +23,16 @@ for c in "${commands[@]}"; do
 done
 echo "ok   every command answers --help and names an unknown option"
 
+# A command that reads a dataset takes the three flags dataset_options() reads, listed together
+# in that order: --dataroot, then --format, then --version.
+for c in "${commands[@]}"; do
+  out=$("$BIN" "$c" --help)
+  grep -q "^  --dataroot " <<<"$out" || continue
+  flags=" $(grep -oE "^  --[a-z-]+" <<<"$out" | tr -d ' ' | paste -sd ' ') "
+  [[ $flags == *" --dataroot --format --version "* ]] || fail "$c --help: the dataset flags are not together:$flags"
+done
+echo "ok   every command that reads a dataset lists --dataroot, --format and --version together"
+
 # usage_error "what" "expected stderr line" command args...
 usage_error() {
   local what=$1 want=$2
