@@ -91,8 +91,11 @@ out=$("$BIN" merge-reports --out "$dir/m2.json" "$dir/full.json" 2>&1) && fail "
 
 # --- the one-machine form of the Slurm example -----------------------------------------------
 if [[ -f $SRC/examples/slurm/run_local.sh ]]; then
-  SPATIALLIDAR=$BIN bash "$SRC/examples/slurm/run_local.sh" --shards 2 --out "$dir/local" -- "${common[@]}" \
-    >"$dir/local.log" 2>&1 || { cat "$dir/local.log"; fail "examples/slurm/run_local.sh exited $?"; }
+  # Its evals run with the same LeakSanitizer options as eval_cmd's.
+  rc=0
+  LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}use_tls=0" SPATIALLIDAR=$BIN \
+    bash "$SRC/examples/slurm/run_local.sh" --shards 2 --out "$dir/local" -- "${common[@]}" >"$dir/local.log" 2>&1 || rc=$?
+  ((rc == 0)) || { cat "$dir/local.log"; fail "examples/slurm/run_local.sh exited $rc"; }
   python3 - "$dir/full.json" "$dir/local/merged.json" <<'PY' || fail "run_local.sh's merge differs from the unsharded eval"
 import json, sys
 full, merged = json.load(open(sys.argv[1])), json.load(open(sys.argv[2]))
