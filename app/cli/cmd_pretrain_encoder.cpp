@@ -20,20 +20,20 @@ std::vector<OptionDef> pretrain_options() {
       dataset_option_defs(opt::dataroot, opt::format.with_choices({"nuscenes"}).with_help(
                                              "dataset layout (the per-point labels are nuScenes lidarseg)")),
       {opt::out.with_help("the encoder checkpoint to write"),
-          opt::config,
-          opt::tiny,
-          opt::split.with_help("which keyframes to train on (default train)"),
-          opt::epochs.with_help("passes over the keyframes (default 2)"),
-          real_option("lr", "RATE", "peak learning rate (default 1e-3)", 0, 1, true, false),
-          opt::max_steps,
-          opt::time_budget,
-          opt::threads.with_help("worker threads (default 2)"),
-          switch_option("turn", "turn each step's scan by a random yaw and mirror it half the time, so the "
-                                "segmentation head cannot learn where the simulator puts objects"),
-          augment_option("the labels of dropped points are dropped with them"),
-          path_option("init", "FILE", "an encoder checkpoint to continue from (same input config)"),
-          opt::log,
-          opt::quiet});
+       opt::config,
+       opt::tiny,
+       opt::split.with_help("which keyframes to train on (default train)"),
+       opt::epochs.with_help("passes over the keyframes (default 2)"),
+       real_option("lr", "RATE", "peak learning rate (default 1e-3)", 0, 1, true, false),
+       opt::max_steps,
+       opt::time_budget,
+       opt::threads.with_help("worker threads (default 2)"),
+       switch_option("turn", "turn each step's scan by a random yaw and mirror it half the time, so the "
+                             "segmentation head cannot learn where the simulator puts objects"),
+       augment_option("the labels of dropped points are dropped with them"),
+       path_option("init", "FILE", "an encoder checkpoint to continue from (same input config)"),
+       opt::log,
+       opt::quiet});
 }
 
 }  // namespace

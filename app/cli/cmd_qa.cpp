@@ -32,19 +32,19 @@ std::vector<OptionDef> qa_options() {
       dataset_option_defs(opt::dataroot.with_help("dataset root (nuScenes layout: holds the version folder; or KITTI object)"),
                           opt::format.with_choices({"nuscenes", "kitti"})),
       {opt::out.with_help("QA JSONL to write"),
-          opt::seed.with_help("run seed of every draw and of the balancing (default 0)"),
-          opt::jobs,
-          opt::shard.with_help("only the i-th (0-based) of n contiguous blocks of keyframes"),
-          path_option("stats", "FILE.md", "statistics in Markdown, and the same as JSON in FILE.json"),
-          int_option("localization", "N", "cap: classes drawn among those that pass (1)", 0, model::kNumClasses),
-          int_option("object-identification", "N", "cap: isolated objects drawn (1) ...", 0, 1000),
-          real_option("object-identification-prob", "P", "... in a keyframe drawn with probability P (0.25)", 0, 1),
-          int_option("single-step", "N", "cap: valid pairs drawn (1)", 0, 100000),
-          int_option("multi-step", "N", "cap: valid chains drawn (1)", 0, 100000),
-          int_option("maneuver", "N", "cap: maneuvers drawn (1)", 0, model::kNumManeuvers),
-          switch_option("no-balance", "keep every maneuver record (breaks docs/qa_rules.md balance)"),
-          switch_option("all-items", "every valid item of every task (dense training QA; the maneuver balance "
-                                     "still applies unless --no-balance)")});
+       opt::seed.with_help("run seed of every draw and of the balancing (default 0)"),
+       opt::jobs,
+       opt::shard.with_help("only the i-th (0-based) of n contiguous blocks of keyframes"),
+       path_option("stats", "FILE.md", "statistics in Markdown, and the same as JSON in FILE.json"),
+       int_option("localization", "N", "cap: classes drawn among those that pass (1)", 0, model::kNumClasses),
+       int_option("object-identification", "N", "cap: isolated objects drawn (1) ...", 0, 1000),
+       real_option("object-identification-prob", "P", "... in a keyframe drawn with probability P (0.25)", 0, 1),
+       int_option("single-step", "N", "cap: valid pairs drawn (1)", 0, 100000),
+       int_option("multi-step", "N", "cap: valid chains drawn (1)", 0, 100000),
+       int_option("maneuver", "N", "cap: maneuvers drawn (1)", 0, model::kNumManeuvers),
+       switch_option("no-balance", "keep every maneuver record (breaks docs/qa_rules.md balance)"),
+       switch_option("all-items", "every valid item of every task (dense training QA; the maneuver balance "
+                                  "still applies unless --no-balance)")});
 }
 
 std::string stats_json_path(const std::string& md) {
