@@ -45,7 +45,8 @@ out=$("$BIN" render --dataroot "$dir/sim" --shard 0/2 --figure scene --out "$dir
 # --- eval: unsharded vs 3 shards merged ----------------------------------------------------
 common=(--dataroot "$dir/sim" --qa "$dir/qa.jsonl" --split all --limit 50 --threads 1 --quiet)
 # Under the sanitizers: LeakSanitizer without TLS roots for eval (tests/sanitizers/lsan.supp).
-eval_cmd() { LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}use_tls=0" "$BIN" eval "$@"; }
+eval_lsan="${LSAN_OPTIONS:+$LSAN_OPTIONS:}use_tls=0"
+eval_cmd() { LSAN_OPTIONS=$eval_lsan "$BIN" eval "$@"; }
 eval_cmd "${common[@]}" --out "$dir/full.json" --md "$dir/full.md" >/dev/null || fail "eval exited $?"
 for i in 0 1 2; do
   eval_cmd "${common[@]}" --shard $i/3 --out "$dir/shard$i.json" >/dev/null || fail "eval --shard $i/3 exited $?"
@@ -93,7 +94,7 @@ out=$("$BIN" merge-reports --out "$dir/m2.json" "$dir/full.json" 2>&1) && fail "
 if [[ -f $SRC/examples/slurm/run_local.sh ]]; then
   # Its evals run with the same LeakSanitizer options as eval_cmd's.
   rc=0
-  LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}use_tls=0" SPATIALLIDAR=$BIN \
+  LSAN_OPTIONS=$eval_lsan SPATIALLIDAR=$BIN \
     bash "$SRC/examples/slurm/run_local.sh" --shards 2 --out "$dir/local" -- "${common[@]}" >"$dir/local.log" 2>&1 || rc=$?
   ((rc == 0)) || { cat "$dir/local.log"; fail "examples/slurm/run_local.sh exited $rc"; }
   python3 - "$dir/full.json" "$dir/local/merged.json" <<'PY' || fail "run_local.sh's merge differs from the unsharded eval"
